@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(cca_tracker VERSION 0.1.0 LANGUAGES CXX)
+
+# Layers, bottom up: vk/ (Vulkan compute runtime) and cca/ (Eigen statistics)
+# know nothing about faces and never include each other; src/ (face model, SFI
+# warp, tracker, backends) uses both; tools/ are thin front ends over src/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CCA_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(CCA_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_library(cca_warnings INTERFACE)
+target_compile_options(cca_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CCA_WERROR)
+  target_compile_options(cca_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs calib3d)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where tests and tools that say so look for ../shared/data (never shipped).
+set(CCA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder holding candide3.wfm and the talking-face video (tests and tools only)")
+
+add_subdirectory(vk)
+add_subdirectory(cca)
+add_subdirectory(shaders)
+add_subdirectory(src)
+add_subdirectory(tools)
+if(CCA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# cca: filled in below.

@@ -1,0 +1,1 @@
+# shaders: filled in below.

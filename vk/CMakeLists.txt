@@ -1,0 +1,1 @@
+# vk: filled in below.
