@@ -1,1 +1,19 @@
-# src: filled in below.
+# The face tracker library: model, geometry, SFI warp, training, tracking and
+# the backends. Uses vk/ and cca/; neither of those uses it.
+add_library(facetrack STATIC
+  geometry/pose.cpp
+  model/candide_model.cpp
+  model/face_geometry.cpp
+  model/mesh_orientation.cpp
+  model/model_locator.cpp
+  model/wfm_parser.cpp
+  sfi/patch_maps.cpp
+  sfi/sfi_layout.cpp
+  sfi/warp.cpp
+)
+target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facetrack PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE cca_warnings)
+target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(facetrack PRIVATE
+  CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CCA_INSTALL_DATADIR="${CMAKE_INSTALL_PREFIX}/share/cca-tracker")

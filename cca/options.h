@@ -1,0 +1,52 @@
+#pragma once
+
+// Options for cca/correlation.h and cca/regression.h.
+//
+// Tolerances are relative to the largest singular value σ_max of the centred
+// (or uncentred) data matrix. Every SVD in cca/ goes through a Gram matrix
+// (see cca/spectrum.h), which resolves singular values only down to about
+// 1e-7·σ_max; a smaller relative_tolerance is raised to kGramToleranceFloor.
+
+namespace cca {
+
+// Smallest relative singular value the Gram route can tell from rounding
+// noise: ≈ √(c·ε) with ε = 2.2e-16 and c a modest multiple of the dimension.
+inline constexpr double kGramToleranceFloor = 1.5e-7;
+
+struct CorrelationOptions {
+  // CCA is defined on centred data; false only when the rows are already
+  // deviations from a reference the caller wants kept.
+  bool center = true;
+  // σ < relative_tolerance·σ_max counts as zero when ranks are decided. 1e-6 is
+  // a decade above kGramToleranceFloor and below float data's own noise.
+  double relative_tolerance = 1e-6;
+
+  // Throws std::invalid_argument naming the offending field.
+  void Check() const;
+};
+
+struct RegressionOptions {
+  // The tracker's residuals and state changes are both relative to a
+  // reference, so an uncentred fit maps r = 0 to Δb = 0. When true the means
+  // are stored and predict() returns (r − r̄)·G + Δb̄.
+  bool center = false;
+  // As CorrelationOptions::relative_tolerance; applies to inputs and outputs.
+  double relative_tolerance = 1e-6;
+  // Keep the leading singular values of A1 holding this fraction of Σσ²; with
+  // n ≫ m the trailing ones fit noise (1 keeps all, as the paper does).
+  double energy_kept = 1.0;
+  // Upper bound on the number of singular directions of A1 used (0 = none).
+  int max_rank = 0;
+  // Tikhonov λ relative to σ_max²: 1/σ becomes σ/(σ² + ridge·σ_max²). Damps
+  // rather than cuts the small directions (0 = the paper's plain inverse).
+  double ridge = 0.0;
+  // false: the paper's eq. 8, which takes every ρ ≈ 1, G = V1 D1⁻¹ U Vᵀ D2 V2ᵀ.
+  // true: G = V1 D1⁻¹ U diag(ρ) Vᵀ D2 V2ᵀ = V1 D1⁻¹ U1ᵀ A2, the least-squares
+  // fit on the kept subspace. Identical when all ρ = 1 (n ≥ m, no truncation).
+  bool weight_by_correlation = false;
+
+  // Throws std::invalid_argument naming the offending field.
+  void Check() const;
+};
+
+}  // namespace cca

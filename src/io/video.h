@@ -1,0 +1,57 @@
+#pragma once
+// Video in and out through OpenCV (FFmpeg). Frames are handed out as 8-bit grey
+// for tracking and kept in colour for overlays.
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace face {
+
+class VideoReader {
+ public:
+  // Throws std::runtime_error when the file is missing or not a readable video.
+  explicit VideoReader(const std::filesystem::path& path);
+  // Next frame as BGR; false at the end. Throws if a frame changes size.
+  bool read(cv::Mat& bgr);
+  double fps() const { return fps_; }
+  cv::Size size() const { return size_; }
+  int frames_read() const { return frames_read_; }
+  // The container's frame count (may be an estimate, -1 if unknown).
+  int frame_count_hint() const { return frame_count_hint_; }
+
+ private:
+  std::filesystem::path path_;
+  cv::VideoCapture capture_;
+  double fps_ = 25.0;
+  cv::Size size_;
+  int frames_read_ = 0, frame_count_hint_ = -1;
+  cv::Mat first_;  // frame 0, read at open to learn the size
+};
+
+cv::Mat to_grey(const cv::Mat& frame);
+
+enum class VideoCodec { kH264, kMjpeg };
+
+// Writes to a temporary file beside the target; commit() renames it into place,
+// destruction without commit() removes it.
+class AtomicVideoWriter {
+ public:
+  AtomicVideoWriter(std::filesystem::path target, double fps, cv::Size size, VideoCodec codec);
+  ~AtomicVideoWriter();
+  AtomicVideoWriter(const AtomicVideoWriter&) = delete;
+  AtomicVideoWriter& operator=(const AtomicVideoWriter&) = delete;
+
+  void write(const cv::Mat& bgr);
+  void commit();
+
+ private:
+  std::filesystem::path target_, temporary_;
+  cv::VideoWriter writer_;
+  cv::Size size_;
+  bool committed_ = false;
+};
+
+}  // namespace face

@@ -1,0 +1,53 @@
+#include "vk/debug_utils.h"
+
+#include <string>
+
+#include "vk/error.h"
+
+namespace vkc {
+
+DebugUtils::DebugUtils(VkInstance instance, bool extension_enabled) {
+  if (!extension_enabled || instance == VK_NULL_HANDLE) return;
+  set_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+      vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
+  begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance, "vkCmdBeginDebugUtilsLabelEXT"));
+  end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance, "vkCmdEndDebugUtilsLabelEXT"));
+  insert_label_ = reinterpret_cast<PFN_vkCmdInsertDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance, "vkCmdInsertDebugUtilsLabelEXT"));
+  if (!set_name_ || !begin_label_ || !end_label_ || !insert_label_) *this = DebugUtils();
+}
+
+void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64_t handle,
+                                 std::string_view name) const {
+  if (!set_name_ || handle == 0 || name.empty()) return;
+  const std::string name_z(name);
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = name_z.c_str();
+  check(set_name_(device, &info), "vkSetDebugUtilsObjectNameEXT", "naming object '" + name_z + "'");
+}
+
+void DebugUtils::begin_label(VkCommandBuffer cmd, std::string_view label) const {
+  if (!begin_label_) return;
+  const std::string label_z(label);
+  VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+  info.pLabelName = label_z.c_str();
+  begin_label_(cmd, &info);
+}
+
+void DebugUtils::end_label(VkCommandBuffer cmd) const {
+  if (end_label_) end_label_(cmd);
+}
+
+void DebugUtils::insert_label(VkCommandBuffer cmd, std::string_view label) const {
+  if (!insert_label_) return;
+  const std::string label_z(label);
+  VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+  info.pLabelName = label_z.c_str();
+  insert_label_(cmd, &info);
+}
+
+}  // namespace vkc

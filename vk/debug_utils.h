@@ -1,0 +1,45 @@
+// VK_EXT_debug_utils object names and command-buffer labels. Every entry
+// point is a no-op when the extension is not enabled on the instance, so
+// callers name and label unconditionally.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+
+#include <vulkan/vulkan.h>
+
+namespace vkc {
+
+class DebugUtils {
+ public:
+  DebugUtils() = default;
+  // Loads the entry points from `instance`; leaves them null when disabled.
+  DebugUtils(VkInstance instance, bool extension_enabled);
+
+  bool enabled() const noexcept { return set_name_ != nullptr; }
+
+  void set_object_name(VkDevice device, VkObjectType type, std::uint64_t handle,
+                       std::string_view name) const;
+  void begin_label(VkCommandBuffer cmd, std::string_view label) const;
+  void end_label(VkCommandBuffer cmd) const;
+  void insert_label(VkCommandBuffer cmd, std::string_view label) const;
+
+ private:
+  PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
+  PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
+  PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
+  PFN_vkCmdInsertDebugUtilsLabelEXT insert_label_ = nullptr;
+};
+
+// Handles are pointers on 64-bit builds and uint64_t on 32-bit ones.
+template <typename Handle>
+std::uint64_t handle_bits(Handle handle) {
+  if constexpr (sizeof(Handle) == sizeof(std::uint64_t) && !std::is_pointer_v<Handle>) {
+    return static_cast<std::uint64_t>(handle);
+  } else {
+    return reinterpret_cast<std::uint64_t>(handle);
+  }
+}
+
+}  // namespace vkc

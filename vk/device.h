@@ -1,0 +1,61 @@
+// The logical device with one compute queue (family chosen by
+// choose_compute_queue_family). Every other vkc object is created from a
+// Device and must be destroyed before it: declare the Device first.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string_view>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/debug_utils.h"
+#include "vk/physical_device.h"
+
+namespace vkc {
+
+class CommandBuffer;
+class Fence;
+class Instance;
+
+class Device {
+ public:
+  Device() = default;
+  Device(const Instance& instance, const PhysicalDevice& physical);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+  Device(Device&& other) noexcept;
+  Device& operator=(Device&& other) noexcept;
+
+  VkDevice handle() const noexcept { return device_; }
+  VkQueue queue() const noexcept { return queue_; }
+  std::uint32_t queue_family() const noexcept { return physical_.compute_queue_family; }
+  const PhysicalDevice& physical() const noexcept { return physical_; }
+  const VkPhysicalDeviceLimits& limits() const noexcept { return physical_.properties.limits; }
+  const Quirks& quirks() const noexcept { return physical_.quirks; }
+  const DebugUtils& debug_utils() const noexcept { return debug_utils_; }
+  std::uint32_t timestamp_valid_bits() const noexcept;
+
+  // Gives the object a debug-utils name (shown by validation messages and
+  // capture tools); no-op without the extension.
+  template <typename Handle>
+  void set_name(VkObjectType type, Handle handle, std::string_view name) const {
+    debug_utils_.set_object_name(device_, type, handle_bits(handle), name);
+  }
+
+  // Submits one recorded command buffer to the compute queue; `fence` is
+  // signalled when it completes.
+  void submit(const CommandBuffer& commands, const Fence& fence, std::string_view purpose) const;
+  void wait_idle(std::string_view purpose) const;
+
+ private:
+  void destroy() noexcept;
+
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  PhysicalDevice physical_;
+  DebugUtils debug_utils_;
+};
+
+}  // namespace vkc
