@@ -17,3 +17,5 @@ target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(facetrack PRIVATE
   CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CCA_INSTALL_DATADIR="${CMAKE_INSTALL_PREFIX}/share/cca-tracker")
+
+add_subdirectory(synth)

@@ -12,7 +12,7 @@ function(cca_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endfunction()
 
-foreach(module vk cca src tools)
+foreach(module vk cca src synth tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

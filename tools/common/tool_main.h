@@ -1,0 +1,36 @@
+#pragma once
+// Every tool's main(): runs the body, and turns any exception into one clear
+// line on standard error ("<tool>: error: <what>") and exit status 1.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+namespace face::tools {
+
+template <typename Body>
+int run_tool(const char* tool_name, Body&& body) {
+  try {
+    return body();
+  } catch (const CLI::ParseError&) {
+    throw;  // handled by CLI11's own exit() in the caller
+  } catch (const std::exception& e) {
+    std::cerr << tool_name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace face::tools
+
+// Parses the command line with CLI11 (exit 0 for --help, 2 for usage errors),
+// then runs the body under run_tool.
+#define CCA_TOOL_MAIN(app, argc, argv, tool_name, body)          \
+  do {                                                            \
+    try {                                                         \
+      (app).parse((argc), (argv));                                \
+    } catch (const CLI::ParseError& e) {                          \
+      return (app).exit(e);                                       \
+    }                                                             \
+    return ::face::tools::run_tool((tool_name), (body));          \
+  } while (0)
