@@ -1,1 +1,12 @@
-# cca: filled in below.
+# cca: Eigen-only statistics (CCA and the tracker's regression matrix G).
+# Knows nothing about faces, Vulkan or src/; includes only cca/ and Eigen.
+add_library(cca STATIC
+  centered_products.cpp
+  correlation.cpp
+  options.cpp
+  regression.cpp
+  regression_model.cpp
+  spectrum.cpp
+)
+target_include_directories(cca PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cca PUBLIC Eigen3::Eigen PRIVATE cca_warnings)

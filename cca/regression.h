@@ -23,7 +23,7 @@
 namespace cca {
 
 struct RegressionModel {
-  Eigen::MatrixXf G;               // n × p; float because the tracker's r is
+  Eigen::MatrixXf G;               // n × p, float like the tracker's residuals
   Eigen::RowVectorXf input_mean;   // n; r̄ removed before r·G (0 if uncentred)
   Eigen::RowVectorXf output_mean;  // p; Δb̄ added after (0 if uncentred)
   int rank = 0;         // singular directions of A1 used, after truncation

@@ -2,6 +2,10 @@
 # the backends. Uses vk/ and cca/; neither of those uses it.
 add_library(facetrack STATIC
   geometry/pose.cpp
+  io/atomic_file.cpp
+  io/init_json.cpp
+  io/track_csv.cpp
+  io/video.cpp
   model/candide_model.cpp
   model/face_geometry.cpp
   model/mesh_orientation.cpp
@@ -12,7 +16,7 @@ add_library(facetrack STATIC
   sfi/warp.cpp
 )
 target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facetrack PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE cca_warnings)
+target_link_libraries(facetrack PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json cca_warnings)
 target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(facetrack PRIVATE
   CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

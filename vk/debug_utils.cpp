@@ -23,7 +23,8 @@ void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64
                                  std::string_view name) const {
   if (!set_name_ || handle == 0 || name.empty()) return;
   const std::string name_z(name);
-  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  VkDebugUtilsObjectNameInfoEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT;
   info.objectType = type;
   info.objectHandle = handle;
   info.pObjectName = name_z.c_str();
@@ -33,7 +34,8 @@ void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64
 void DebugUtils::begin_label(VkCommandBuffer cmd, std::string_view label) const {
   if (!begin_label_) return;
   const std::string label_z(label);
-  VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+  VkDebugUtilsLabelEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT;
   info.pLabelName = label_z.c_str();
   begin_label_(cmd, &info);
 }
@@ -45,7 +47,8 @@ void DebugUtils::end_label(VkCommandBuffer cmd) const {
 void DebugUtils::insert_label(VkCommandBuffer cmd, std::string_view label) const {
   if (!insert_label_) return;
   const std::string label_z(label);
-  VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+  VkDebugUtilsLabelEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT;
   info.pLabelName = label_z.c_str();
   insert_label_(cmd, &info);
 }

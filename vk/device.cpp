@@ -16,12 +16,14 @@ Device::Device(const Instance& instance, const PhysicalDevice& physical)
     fail(ErrorKind::kUnsupported, "cannot create a device on " + physical.info.describe());
   }
   const float priority = 1.0f;
-  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  VkDeviceQueueCreateInfo queue_info{};
+  queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
   queue_info.queueFamilyIndex = physical.compute_queue_family;
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
-  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  VkDeviceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
   check(vkCreateDevice(physical.handle, &info, nullptr, &device_), "vkCreateDevice",
@@ -68,7 +70,8 @@ std::uint32_t Device::timestamp_valid_bits() const noexcept {
 void Device::submit(const CommandBuffer& commands, const Fence& fence,
                     std::string_view purpose) const {
   const VkCommandBuffer cmd = commands.handle();
-  VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  VkSubmitInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
   info.commandBufferCount = 1;
   info.pCommandBuffers = &cmd;
   // Host writes to mapped coherent memory made before this call are visible

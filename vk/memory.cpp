@@ -54,7 +54,8 @@ DeviceMemory::DeviceMemory(const Device& device, const VkMemoryRequirements& req
                 describe_failure(VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkAllocateMemory", what + heap) +
                     " [injected by vkc::testing::fail_next_allocations]");
   }
-  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  VkMemoryAllocateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = *type;
   check(vkAllocateMemory(device_, &info, nullptr, &memory_), "vkAllocateMemory", what + heap);

@@ -83,14 +83,16 @@ PhysicalDevice query(const Instance& instance, VkPhysicalDevice handle) {
   pd.handle = handle;
   vkGetPhysicalDeviceProperties(handle, &pd.properties);
   pd.api_version = std::min(instance.api_version(), pd.properties.apiVersion);
-  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{};
+  driver.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES;
   pd.subgroup.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES;
   const bool usable_api = pd.api_version >= VK_API_VERSION_1_1;
   const bool has_driver = usable_api && (pd.api_version >= VK_API_VERSION_1_2 ||
                                          has_device_extension(handle, "VK_KHR_driver_properties"));
   if (usable_api) {
     if (has_driver) pd.subgroup.pNext = &driver;
-    VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    VkPhysicalDeviceProperties2 properties2{};
+    properties2.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
     properties2.pNext = &pd.subgroup;
     vkGetPhysicalDeviceProperties2(handle, &properties2);
     pd.subgroup.pNext = nullptr;

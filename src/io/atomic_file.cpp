@@ -9,8 +9,10 @@ namespace face {
 
 std::filesystem::path temporary_path_for(const std::filesystem::path& target) {
   static std::atomic<int> counter{0};
-  const std::string name = "." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(counter++) + target.extension().string();
+  // Built by appending: GCC 12 flags a false -Wrestrict on "." + std::string.
+  std::string name(".");
+  name.append(target.stem().string()).append(".tmp-").append(std::to_string(::getpid()));
+  name.append("-").append(std::to_string(counter++)).append(target.extension().string());
   return target.parent_path() / name;
 }
 

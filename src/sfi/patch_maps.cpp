@@ -22,9 +22,10 @@ void compute_patch_maps(const SfiLayout& layout, std::span<const Vec3> vertices_
   for (size_t p = 0; p < layout.patches.size(); ++p) {
     const SfiPatch& patch = layout.patches[p];
     const auto& tri = layout.triangles[patch.triangle];
-    Eigen::Matrix<float, 2, 3> corners;
-    for (int k = 0; k < 3; ++k) corners.col(k) = image[tri[k]];
-    const Eigen::Matrix<float, 2, 3> a = corners * patch.bary_from_sfi;
+    Eigen::Matrix<double, 2, 3> corners;
+    for (int k = 0; k < 3; ++k) corners.col(k) = image[tri[k]].cast<double>();
+    // In double: the result is well scaled, but M's entries are large for small triangles.
+    const Eigen::Matrix<float, 2, 3> a = (corners * patch.bary_from_sfi).cast<float>();
     float* row = &out.table[p * kPatchMapFloats];
     row[0] = a(0, 0); row[1] = a(0, 1); row[2] = a(0, 2); row[3] = facing[patch.triangle] ? 1.0f : 0.0f;
     row[4] = a(1, 0); row[5] = a(1, 1); row[6] = a(1, 2); row[7] = 0.0f;

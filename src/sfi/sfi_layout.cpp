@@ -60,7 +60,7 @@ SfiLayout build_sfi_layout(const CandideModel& model, const SfiSpec& spec) {
   const int pixels = spec.width * spec.height;
   std::vector<float> depth(pixels, -std::numeric_limits<float>::infinity());
   std::vector<int> owner(pixels, -1);  // index into `candidates`
-  struct Candidate { int triangle; Eigen::Matrix3f bary_from_sfi; };
+  struct Candidate { int triangle; Eigen::Matrix3d bary_from_sfi; };
   std::vector<Candidate> candidates;
 
   for (const SfiPanel& panel : spec.panels) {
@@ -99,10 +99,10 @@ SfiLayout build_sfi_layout(const CandideModel& model, const SfiSpec& spec) {
 
     for (int t : selected) {
       const auto& tri = layout.triangles[t];
-      Eigen::Matrix3f corners;
-      for (int k = 0; k < 3; ++k) corners.col(k) << to_sfi(seen[tri[k]]), 1.0f;
-      if (std::abs(corners.determinant()) < 1e-6f) continue;
-      const Eigen::Matrix3f bary_from_sfi = corners.inverse();
+      Eigen::Matrix3d corners;
+      for (int k = 0; k < 3; ++k) corners.col(k) << to_sfi(seen[tri[k]]).cast<double>(), 1.0;
+      if (std::abs(corners.determinant()) < 1e-6) continue;
+      const Eigen::Matrix3d bary_from_sfi = corners.inverse();
       const int c0 = std::max(panel.x0, static_cast<int>(std::floor(corners.row(0).minCoeff())));
       const int c1 = std::min(panel.x0 + panel.width - 1, static_cast<int>(std::ceil(corners.row(0).maxCoeff())));
       const int r0 = std::max(panel.y0, static_cast<int>(std::floor(corners.row(1).minCoeff())));
@@ -111,7 +111,7 @@ SfiLayout build_sfi_layout(const CandideModel& model, const SfiSpec& spec) {
       candidates.push_back({t, bary_from_sfi});
       for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
-          const Eigen::Vector3f bary = bary_from_sfi * Eigen::Vector3f(static_cast<float>(c), static_cast<float>(r), 1.0f);
+          const Eigen::Vector3f bary = (bary_from_sfi * Eigen::Vector3d(c, r, 1.0)).cast<float>();
           if (bary.minCoeff() < -1e-5f) continue;
           const float z = bary[0] * seen[tri[0]].z() + bary[1] * seen[tri[1]].z() + bary[2] * seen[tri[2]].z();
           const int pixel = r * spec.width + c;

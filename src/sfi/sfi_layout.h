@@ -43,7 +43,9 @@ SfiSpec paper_sfi_spec(SfiKind kind);
 
 struct SfiPatch {
   int triangle = 0;  // index into the outward-oriented triangle list
-  Eigen::Matrix3f bary_from_sfi;  // (λ0 λ1 λ2)ᵀ = M · (col, row, 1)ᵀ
+  // (λ0 λ1 λ2)ᵀ = M · (col, row, 1)ᵀ. Double: small triangles have large M
+  // entries, and float rounding here would shift samples by ~1e-3 px.
+  Eigen::Matrix3d bary_from_sfi;
   int begin = 0, end = 0;  // run of pixels [begin, end) in the SFI vector
 };
 

@@ -1,0 +1,67 @@
+// A VkBuffer with its own dedicated memory. Host-visible buffers stay mapped
+// for their whole life (coherent: no flush/invalidate needed); device-local
+// ones get TRANSFER_SRC/DST added so vk/transfer.h can stage them.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/memory.h"
+
+namespace vkc {
+
+class Device;
+
+// Usual usages, combinable with |.
+inline constexpr VkBufferUsageFlags kStorageBuffer = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+inline constexpr VkBufferUsageFlags kUniformBuffer = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+inline constexpr VkBufferUsageFlags kUniformTexelBuffer = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+inline constexpr VkBufferUsageFlags kStorageTexelBuffer = VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT;
+
+class Buffer {
+ public:
+  Buffer() = default;
+  // `name` is the debug-utils name and appears in every error about it.
+  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind kind,
+         std::string_view name);
+  ~Buffer();
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  Buffer(Buffer&& other) noexcept;
+  Buffer& operator=(Buffer&& other) noexcept;
+
+  VkBuffer handle() const noexcept { return buffer_; }
+  VkDeviceSize size() const noexcept { return size_; }
+  VkBufferUsageFlags usage() const noexcept { return usage_; }
+  MemoryKind kind() const noexcept { return kind_; }
+  const std::string& name() const noexcept { return name_; }
+  bool is_mapped() const noexcept { return memory_.mapped() != nullptr; }
+
+  // The persistent mapping; throws vkc::Error(kInvalidArgument) for
+  // device-local buffers.
+  std::span<std::byte> bytes() const;
+  template <typename T>
+  std::span<T> as() const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::span<std::byte> b = bytes();
+    return {reinterpret_cast<T*>(b.data()), b.size() / sizeof(T)};
+  }
+
+ private:
+  void destroy() noexcept;
+
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  DeviceMemory memory_;
+  VkDeviceSize size_ = 0;
+  VkBufferUsageFlags usage_ = 0;
+  MemoryKind kind_ = MemoryKind::kHostVisible;
+  std::string name_;
+};
+
+}  // namespace vkc

@@ -1,0 +1,109 @@
+// A primary command buffer with record helpers for compute work. Barriers
+// take a required `what_it_orders` sentence, which also becomes a debug-utils
+// label so captures and validation messages show it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <type_traits>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/debug_utils.h"
+
+namespace vkc {
+
+class Buffer;
+class CommandPool;
+class ComputePipeline;
+class DescriptorSet;
+class Device;
+class PipelineLayout;
+class TimestampQueryPool;
+
+// One side of a memory dependency: which stage, which kind of access.
+struct Access {
+  VkPipelineStageFlags stage;
+  VkAccessFlags access;
+};
+inline constexpr Access kComputeWrite{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT};
+inline constexpr Access kComputeRead{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT};
+inline constexpr Access kTransferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
+inline constexpr Access kTransferRead{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
+inline constexpr Access kHostRead{VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT};
+inline constexpr Access kHostWrite{VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_WRITE_BIT};
+
+// Workgroups needed to cover `items` with `group_size` (rounds up).
+inline constexpr std::uint32_t group_count(std::uint64_t items, std::uint32_t group_size) {
+  return static_cast<std::uint32_t>((items + group_size - 1) / group_size);
+}
+
+class CommandBuffer {
+ public:
+  CommandBuffer() = default;
+  CommandBuffer(const Device& device, const CommandPool& pool, std::string_view name);
+  ~CommandBuffer();
+  CommandBuffer(const CommandBuffer&) = delete;
+  CommandBuffer& operator=(const CommandBuffer&) = delete;
+  CommandBuffer(CommandBuffer&& other) noexcept;
+  CommandBuffer& operator=(CommandBuffer&& other) noexcept;
+
+  VkCommandBuffer handle() const noexcept { return cmd_; }
+
+  void begin();  // One-time submit; resets what was recorded before.
+  void end();
+
+  void bind_pipeline(const ComputePipeline& pipeline);
+  void bind_descriptor_set(const PipelineLayout& layout, const DescriptorSet& set,
+                           std::uint32_t set_index = 0);
+  void push_constants(const PipelineLayout& layout, std::span<const std::byte> bytes,
+                      std::uint32_t offset = 0);  // Checked against the layout's range.
+  template <typename T>
+  void push_constants(const PipelineLayout& layout, const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>, "push constants are copied bytewise");
+    push_constants(layout, std::as_bytes(std::span<const T, 1>(&value, 1)));
+  }
+  // Group counts are checked against maxComputeWorkGroupCount.
+  void dispatch(std::uint32_t x, std::uint32_t y = 1, std::uint32_t z = 1);
+
+  // Orders `src` accesses to `buffer` (whole range) before `dst` accesses.
+  void buffer_barrier(const Buffer& buffer, Access src, Access dst,
+                      std::string_view what_it_orders);
+  void copy_buffer(const Buffer& src, const Buffer& dst, VkDeviceSize bytes,
+                   VkDeviceSize src_offset = 0, VkDeviceSize dst_offset = 0);
+  void fill_buffer(const Buffer& buffer, std::uint32_t value);
+
+  // No-ops when the pool is unsupported (timestampValidBits == 0).
+  void reset_queries(const TimestampQueryPool& pool);
+  void write_timestamp(const TimestampQueryPool& pool, std::uint32_t index,
+                       VkPipelineStageFlagBits stage);
+
+  // Debug-utils label regions; no-ops without the extension.
+  void begin_label(std::string_view label) const { debug_utils_.begin_label(cmd_, label); }
+  void end_label() const { debug_utils_.end_label(cmd_); }
+
+ private:
+  void destroy() noexcept;
+
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  DebugUtils debug_utils_;
+  std::uint32_t max_group_count_[3] = {0, 0, 0};
+};
+
+// Opens a label region for its lifetime.
+class ScopedLabel {
+ public:
+  ScopedLabel(const CommandBuffer& cmd, std::string_view label) : cmd_(cmd) { cmd_.begin_label(label); }
+  ~ScopedLabel() { cmd_.end_label(); }
+  ScopedLabel(const ScopedLabel&) = delete;
+  ScopedLabel& operator=(const ScopedLabel&) = delete;
+
+ private:
+  const CommandBuffer& cmd_;
+};
+
+}  // namespace vkc

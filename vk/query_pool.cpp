@@ -1,0 +1,86 @@
+#include "vk/query_pool.h"
+
+#include <string>
+#include <utility>
+
+#include "vk/device.h"
+#include "vk/error.h"
+
+namespace vkc {
+namespace {
+
+std::uint64_t valid_mask(std::uint32_t bits) {
+  return bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+}
+
+}  // namespace
+
+TimestampQueryPool::TimestampQueryPool(const Device& device, std::uint32_t count,
+                                       std::string_view name)
+    : device_(device.handle()),
+      count_(count),
+      valid_bits_(device.timestamp_valid_bits()),
+      period_ns_(device.limits().timestampPeriod) {
+  VkQueryPoolCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = count;
+  check(vkCreateQueryPool(device_, &info, nullptr, &pool_), "vkCreateQueryPool",
+        "creating timestamp query pool '" + std::string(name) + "'");
+  device.set_name(VK_OBJECT_TYPE_QUERY_POOL, pool_, name);
+}
+
+TimestampQueryPool::~TimestampQueryPool() { destroy(); }
+
+TimestampQueryPool::TimestampQueryPool(TimestampQueryPool&& other) noexcept
+    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
+      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
+      count_(std::exchange(other.count_, 0)),
+      valid_bits_(other.valid_bits_),
+      period_ns_(other.period_ns_) {}
+
+TimestampQueryPool& TimestampQueryPool::operator=(TimestampQueryPool&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
+    count_ = std::exchange(other.count_, 0);
+    valid_bits_ = other.valid_bits_;
+    period_ns_ = other.period_ns_;
+  }
+  return *this;
+}
+
+void TimestampQueryPool::destroy() noexcept {
+  if (pool_ == VK_NULL_HANDLE) return;
+  vkDestroyQueryPool(device_, pool_, nullptr);
+  pool_ = VK_NULL_HANDLE;
+}
+
+std::vector<std::uint64_t> TimestampQueryPool::read_ticks(std::uint32_t first,
+                                                          std::uint32_t n) const {
+  if (!supported() || n == 0) return {};
+  if (first + n > count_) {
+    fail(ErrorKind::kInvalidArgument, "timestamp queries [" + std::to_string(first) + ", " +
+                                          std::to_string(first + n) + ") exceed the pool's " +
+                                          std::to_string(count_));
+  }
+  std::vector<std::uint64_t> ticks(n);
+  check(vkGetQueryPoolResults(device_, pool_, first, n, n * sizeof(std::uint64_t), ticks.data(),
+                              sizeof(std::uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+        "vkGetQueryPoolResults", "reading timestamp queries");
+  const std::uint64_t mask = valid_mask(valid_bits_);
+  for (std::uint64_t& t : ticks) t &= mask;
+  return ticks;
+}
+
+std::optional<double> TimestampQueryPool::elapsed_ns(std::uint32_t begin, std::uint32_t end) const {
+  if (!supported()) return std::nullopt;
+  const std::uint64_t t0 = read_ticks(begin, 1).front();
+  const std::uint64_t t1 = read_ticks(end, 1).front();
+  const std::uint64_t ticks = (t1 - t0) & valid_mask(valid_bits_);  // Unsigned: wraps correctly.
+  return static_cast<double>(ticks) * static_cast<double>(period_ns_);
+}
+
+}  // namespace vkc

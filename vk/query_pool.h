@@ -1,0 +1,48 @@
+// Timestamp queries for per-dispatch profiling, converted to nanoseconds
+// with timestampPeriod. On a queue with timestampValidBits == 0 the pool is
+// "unsupported": writes are skipped and elapsed_ns() returns nullopt.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkc {
+
+class Device;
+
+class TimestampQueryPool {
+ public:
+  TimestampQueryPool() = default;
+  TimestampQueryPool(const Device& device, std::uint32_t count, std::string_view name);
+  ~TimestampQueryPool();
+  TimestampQueryPool(const TimestampQueryPool&) = delete;
+  TimestampQueryPool& operator=(const TimestampQueryPool&) = delete;
+  TimestampQueryPool(TimestampQueryPool&& other) noexcept;
+  TimestampQueryPool& operator=(TimestampQueryPool&& other) noexcept;
+
+  VkQueryPool handle() const noexcept { return pool_; }
+  std::uint32_t count() const noexcept { return count_; }
+  bool supported() const noexcept { return valid_bits_ > 0 && period_ns_ > 0.0f; }
+  float period_ns() const noexcept { return period_ns_; }
+
+  // Raw ticks of queries [first, first + n), masked to timestampValidBits;
+  // waits for them. Empty when unsupported.
+  std::vector<std::uint64_t> read_ticks(std::uint32_t first, std::uint32_t n) const;
+  // Time between two written timestamps (handles counter wrap-around).
+  std::optional<double> elapsed_ns(std::uint32_t begin, std::uint32_t end) const;
+
+ private:
+  void destroy() noexcept;
+
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueryPool pool_ = VK_NULL_HANDLE;
+  std::uint32_t count_ = 0;
+  std::uint32_t valid_bits_ = 0;
+  float period_ns_ = 0.0f;
+};
+
+}  // namespace vkc
