@@ -5,24 +5,42 @@
 namespace cca {
 namespace {
 
-// 256 double columns of a 317-row matrix are ~650 KB: the block stays in L2
-// while the product streams over it. Measured no faster at 128 or 512.
+// Bounds the double copy to rows×256 (650 KB at 317 rows). Block sizes from
+// 64 to 1024 measured within noise of each other for the 317×6912 Gram.
 constexpr Eigen::Index kBlock = 256;
 
+// Centred double copies of column (or row) blocks of x, written into one
+// buffer reused for every block: a fresh 650 KB allocation per block costs an
+// mmap and its page faults each time, which measured slower than the copy.
 template <typename Scalar>
-Eigen::MatrixXd CenteredColumns(const DataMatrix<Scalar>& x,
-                                const Eigen::RowVectorXd& mean,
-                                Eigen::Index first, Eigen::Index count) {
-  return x.middleCols(first, count).template cast<double>().rowwise() -
-         mean.segment(first, count);
-}
+class CenteredBlocks {
+ public:
+  CenteredBlocks(const DataMatrix<Scalar>& x, const Eigen::RowVectorXd& mean,
+                 bool by_rows)
+      : x_(x),
+        mean_(mean),
+        buffer_(by_rows ? std::min(kBlock, x.rows()) : x.rows(),
+                by_rows ? x.cols() : std::min(kBlock, x.cols())) {}
 
-template <typename Scalar>
-Eigen::MatrixXd CenteredRows(const DataMatrix<Scalar>& x,
-                             const Eigen::RowVectorXd& mean, Eigen::Index first,
-                             Eigen::Index count) {
-  return x.middleRows(first, count).template cast<double>().rowwise() - mean;
-}
+  auto Columns(Eigen::Index first, Eigen::Index count) {
+    auto block = buffer_.leftCols(count);
+    block = x_.middleCols(first, count).template cast<double>().rowwise() -
+            mean_.segment(first, count);
+    return block;
+  }
+
+  auto Rows(Eigen::Index first, Eigen::Index count) {
+    auto block = buffer_.topRows(count);
+    block = x_.middleRows(first, count).template cast<double>().rowwise() -
+            mean_;
+    return block;
+  }
+
+ private:
+  const DataMatrix<Scalar>& x_;
+  const Eigen::RowVectorXd& mean_;
+  Eigen::MatrixXd buffer_;
+};
 
 }  // namespace
 
@@ -42,10 +60,10 @@ template <typename Scalar>
 Eigen::MatrixXd centered_row_gram(const DataMatrix<Scalar>& x,
                                   const Eigen::RowVectorXd& mean) {
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(x.rows(), x.rows());
+  CenteredBlocks<Scalar> blocks(x, mean, false);
   for (Eigen::Index j = 0; j < x.cols(); j += kBlock) {
     const Eigen::Index count = std::min(kBlock, x.cols() - j);
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(
-        CenteredColumns(x, mean, j, count));
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(blocks.Columns(j, count));
   }
   return gram;
 }
@@ -54,10 +72,11 @@ template <typename Scalar>
 Eigen::MatrixXd centered_column_gram(const DataMatrix<Scalar>& x,
                                      const Eigen::RowVectorXd& mean) {
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(x.cols(), x.cols());
+  CenteredBlocks<Scalar> blocks(x, mean, true);
   for (Eigen::Index i = 0; i < x.rows(); i += kBlock) {
     const Eigen::Index count = std::min(kBlock, x.rows() - i);
     gram.selfadjointView<Eigen::Lower>().rankUpdate(
-        CenteredRows(x, mean, i, count).transpose());
+        blocks.Rows(i, count).transpose());
   }
   return gram;
 }
@@ -67,10 +86,11 @@ Eigen::MatrixXd centered_transpose_times(const DataMatrix<Scalar>& x,
                                          const Eigen::RowVectorXd& mean,
                                          const Eigen::MatrixXd& y) {
   Eigen::MatrixXd product(x.cols(), y.cols());
+  CenteredBlocks<Scalar> blocks(x, mean, false);
   for (Eigen::Index j = 0; j < x.cols(); j += kBlock) {
     const Eigen::Index count = std::min(kBlock, x.cols() - j);
     product.middleRows(j, count).noalias() =
-        CenteredColumns(x, mean, j, count).transpose() * y;
+        blocks.Columns(j, count).transpose() * y;
   }
   return product;
 }

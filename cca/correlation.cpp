@@ -32,7 +32,7 @@ CcaResult canonical_correlation(const Eigen::MatrixXd& q1,
     return out;
   }
 
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(s1.U.transpose() * s2.U,
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(s1.U.transpose() * s2.U,
                                            Eigen::ComputeThinU |
                                                Eigen::ComputeThinV);
   // Rounding can push a correlation of 1 slightly above it.

@@ -30,7 +30,8 @@ struct RegressionOptions {
   // reference, so an uncentred fit maps r = 0 to Δb = 0. When true the means
   // are stored and predict() returns (r − r̄)·G + Δb̄.
   bool center = false;
-  // As CorrelationOptions::relative_tolerance; applies to inputs and outputs.
+  // As CorrelationOptions::relative_tolerance, for A1 and A2 separately; on A2
+  // it is relative to A2's own σ_max, so keep Δb's columns comparably scaled.
   double relative_tolerance = 1e-6;
   // Keep the leading singular values of A1 holding this fraction of Σσ²; with
   // n ≫ m the trailing ones fit noise (1 keeps all, as the paper does).
@@ -42,7 +43,8 @@ struct RegressionOptions {
   double ridge = 0.0;
   // false: the paper's eq. 8, which takes every ρ ≈ 1, G = V1 D1⁻¹ U Vᵀ D2 V2ᵀ.
   // true: G = V1 D1⁻¹ U diag(ρ) Vᵀ D2 V2ᵀ = V1 D1⁻¹ U1ᵀ A2, the least-squares
-  // fit on the kept subspace. Identical when all ρ = 1 (n ≥ m, no truncation).
+  // fit on the kept subspace. Identical when all ρ = 1 (A1 of full row rank,
+  // no cuts); once A1 is cut some ρ < 1 and false inflates those directions.
   bool weight_by_correlation = false;
 
   // Throws std::invalid_argument naming the offending field.

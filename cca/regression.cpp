@@ -57,7 +57,7 @@ RegressionModel Fit(const DataMatrix<Scalar>& inputs,
                  sigma.cwiseInverse().asDiagonal() *
                  (vectors.transpose() *
                   centered_transpose_times(inputs, mean1, s2.U)));
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
       u1t_u2, Eigen::ComputeThinU | Eigen::ComputeThinV);
   model.correlations = svd.singularValues().cwiseMin(1.0);
 

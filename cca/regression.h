@@ -3,9 +3,10 @@
 // The tracker's regression matrix G (paper eq. 8): Δb ≈ r·G for a row residual
 // r (length n) and a row state change Δb (length p).
 //
-// From CCA (cca/correlation.h), Δb·W2 = r·W1 gives
+// From CCA (cca/correlation.h), Δb·W2 = r·W1 and W2⁻¹ = Vᵀ D2 V2ᵀ give
 //   G = V1 D1⁻¹ U Vᵀ D2 V2ᵀ             (weight_by_correlation = false)
 //   G = V1 D1⁻¹ U diag(ρ) Vᵀ D2 V2ᵀ     (true; = V1 D1⁻¹ U1ᵀ A2).
+// The paper prints the first Vᵀ as V2ᵀ, which does not conform: a typo.
 // In the tracker n (pixels) ≫ m (training states), so every ρ is 1 and both
 // are the minimum-norm least-squares fit A1⁺·A2, which interpolates the
 // training set. How it generalizes is set by how A1's spectrum is cut
@@ -45,7 +46,8 @@ struct RegressionModel {
 // inputs: m×n residuals, outputs: m×p state changes, one sample per row.
 // Throws std::invalid_argument on bad options, mismatched or empty data, or
 // non-finite entries. The float overload never copies `inputs` whole to
-// double (blocks of 256 columns are converted as needed).
+// double (blocks of 256 columns are converted as needed). Pass concrete
+// matrices: an Eigen expression is ambiguous between the two overloads.
 RegressionModel fit_regression(const Eigen::MatrixXd& inputs,
                                const Eigen::MatrixXd& outputs,
                                const RegressionOptions& options = {});

@@ -15,8 +15,8 @@ GramSpectrum spectrum_from_gram(const Eigen::MatrixXd& gram,
   if (gram.rows() != gram.cols()) {
     throw std::invalid_argument("spectrum_from_gram: Gram matrix is not square");
   }
-  GramSpectrum out;
   const Eigen::Index size = gram.rows();
+  GramSpectrum out{Eigen::MatrixXd(size, 0), Eigen::VectorXd(0)};
   if (size == 0) return out;
 
   // Eigenvalues come out ascending; rounding can make the null ones negative.

@@ -5,9 +5,10 @@
 // Why the Gram route: the tracker's data matrices are m×n with m (training
 // states, 200–800) ≪ n (pixels, 2400–7000). A·Aᵀ costs n·m² flops as a
 // symmetric rank update and its m×m eigendecomposition is cheap, and no n×n
-// matrix is ever formed. Measured on one core (Release, default flags,
-// 317×6912): Gram 42 ms + SelfAdjointEigenSolver 28 ms, against 220 ms for
-// HouseholderQR of Aᵀ + SVD of R, and 690 ms for BDCSVD of Aᵀ.
+// matrix is ever formed. Measured for 317×6912 (one core, Release, default
+// -march, best-of-3 CPU time): Gram 45 ms + SelfAdjointEigenSolver 25–34 ms,
+// against 105 ms HouseholderQR of Aᵀ + 37 ms SVD of R (before applying Q) and
+// 830 ms BDCSVD of Aᵀ.
 //
 // Why it is accurate enough: the computed Gram eigenvalues carry an absolute
 // error of about c·ε·σ_max² (ε = 2.2e-16), so σ_i has a relative error of

@@ -1,6 +1,8 @@
 # The face tracker library: model, geometry, SFI warp, training, tracking and
 # the backends. Uses vk/ and cca/; neither of those uses it.
 add_library(facetrack STATIC
+  backend/cpu_backend.cpp
+  eval/track_metrics.cpp
   geometry/pose.cpp
   io/atomic_file.cpp
   io/init_json.cpp
@@ -14,9 +16,17 @@ add_library(facetrack STATIC
   sfi/patch_maps.cpp
   sfi/sfi_layout.cpp
   sfi/warp.cpp
+  track/init_fit.cpp
+  track/multi_tracker.cpp
+  track/sfi_sampler.cpp
+  track/stages.cpp
+  track/tracker.cpp
+  track/tracker_options.cpp
+  track/trained_face.cpp
+  track/training_grid.cpp
 )
 target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facetrack PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json cca_warnings)
+target_link_libraries(facetrack PUBLIC cca Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json cca_warnings)
 target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(facetrack PRIVATE
   CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

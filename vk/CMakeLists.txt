@@ -33,6 +33,17 @@ function(vkc_add_shader_header target header_name symbol source)
     get_filename_component(dep_abs "${dep}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
     list(APPEND depends_abs "${dep_abs}")
   endforeach()
+  # Several targets of one directory may share a header: one rule, many users.
+  get_property(known_source GLOBAL PROPERTY "VKC_SHADER_SOURCE_OF_${header}")
+  if(known_source)
+    if(NOT known_source STREQUAL source_abs)
+      message(FATAL_ERROR "vkc_add_shader_header: ${header} is already generated from ${known_source}")
+    endif()
+    target_sources(${target} PRIVATE "${header}")
+    target_include_directories(${target} PRIVATE "${out_dir}")
+    return()
+  endif()
+  set_property(GLOBAL PROPERTY "VKC_SHADER_SOURCE_OF_${header}" "${source_abs}")
   add_custom_command(
     OUTPUT "${header}"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${out_dir}"

@@ -11,9 +11,8 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
                std::string_view name)
     : device_(device.handle()), size_(size), kind_(kind), name_(name) {
   if (size == 0) fail(ErrorKind::kInvalidArgument, "buffer '" + name_ + "' has size 0");
-  if (kind == MemoryKind::kDeviceLocal) {
-    usage |= VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  }
+  // Every buffer can be staged, copied and filled; this costs nothing on the drivers we target.
+  usage |= VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   usage_ = usage;
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;

@@ -1,6 +1,7 @@
 // A VkBuffer with its own dedicated memory. Host-visible buffers stay mapped
 // for their whole life (coherent: no flush/invalidate needed); device-local
-// ones get TRANSFER_SRC/DST added so vk/transfer.h can stage them.
+// ones are filled and read through vk/transfer.h. Every buffer gets
+// TRANSFER_SRC/DST usage in addition to the caller's.
 #pragma once
 
 #include <cstddef>

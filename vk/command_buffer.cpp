@@ -77,8 +77,8 @@ void CommandBuffer::bind_descriptor_set(const PipelineLayout& layout, const Desc
                           &handle, 0, nullptr);
 }
 
-void CommandBuffer::push_constants(const PipelineLayout& layout, std::span<const std::byte> bytes,
-                                   std::uint32_t offset) {
+void CommandBuffer::push_constant_bytes(const PipelineLayout& layout,
+                                        std::span<const std::byte> bytes, std::uint32_t offset) {
   if (offset % 4 != 0 || bytes.size() % 4 != 0 || offset + bytes.size() > layout.push_constant_bytes()) {
     fail(ErrorKind::kInvalidArgument,
          "push constants [" + std::to_string(offset) + ", " + std::to_string(offset + bytes.size()) +

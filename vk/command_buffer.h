@@ -58,13 +58,15 @@ class CommandBuffer {
   void bind_pipeline(const ComputePipeline& pipeline);
   void bind_descriptor_set(const PipelineLayout& layout, const DescriptorSet& set,
                            std::uint32_t set_index = 0);
-  void push_constants(const PipelineLayout& layout, std::span<const std::byte> bytes,
-                      std::uint32_t offset = 0);  // Checked against the layout's range.
+  // `value` is the C++ mirror of the shader's push-constant block.
   template <typename T>
   void push_constants(const PipelineLayout& layout, const T& value) {
     static_assert(std::is_trivially_copyable_v<T>, "push constants are copied bytewise");
-    push_constants(layout, std::as_bytes(std::span<const T, 1>(&value, 1)));
+    push_constant_bytes(layout, std::as_bytes(std::span<const T, 1>(&value, 1)));
   }
+  // Checked against the layout's range.
+  void push_constant_bytes(const PipelineLayout& layout, std::span<const std::byte> bytes,
+                           std::uint32_t offset = 0);
   // Group counts are checked against maxComputeWorkGroupCount.
   void dispatch(std::uint32_t x, std::uint32_t y = 1, std::uint32_t z = 1);
 

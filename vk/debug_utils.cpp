@@ -3,6 +3,7 @@
 #include <string>
 
 #include "vk/error.h"
+#include "vk/log.h"
 
 namespace vkc {
 
@@ -20,15 +21,23 @@ DebugUtils::DebugUtils(VkInstance instance, bool extension_enabled) {
 }
 
 void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64_t handle,
-                                 std::string_view name) const {
+                                 std::string_view name) const noexcept {
   if (!set_name_ || handle == 0 || name.empty()) return;
-  const std::string name_z(name);
-  VkDebugUtilsObjectNameInfoEXT info{};
-  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT;
-  info.objectType = type;
-  info.objectHandle = handle;
-  info.pObjectName = name_z.c_str();
-  check(set_name_(device, &info), "vkSetDebugUtilsObjectNameEXT", "naming object '" + name_z + "'");
+  try {
+    const std::string name_z(name);
+    VkDebugUtilsObjectNameInfoEXT info{};
+    info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT;
+    info.objectType = type;
+    info.objectHandle = handle;
+    info.pObjectName = name_z.c_str();
+    const VkResult result = set_name_(device, &info);
+    if (result != VK_SUCCESS) {
+      log_line({}, "warning: " + describe_failure(result, "vkSetDebugUtilsObjectNameEXT",
+                                                  "naming object '" + name_z + "'"));
+    }
+  } catch (...) {
+    // Out of host memory while building the name: naming is only a debugging aid.
+  }
 }
 
 void DebugUtils::begin_label(VkCommandBuffer cmd, std::string_view label) const {

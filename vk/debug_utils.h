@@ -19,8 +19,11 @@ class DebugUtils {
 
   bool enabled() const noexcept { return set_name_ != nullptr; }
 
+  // A failure (only possible when out of host memory) is written to stderr
+  // rather than thrown, so that constructors that name the handle they just
+  // created cannot leak it.
   void set_object_name(VkDevice device, VkObjectType type, std::uint64_t handle,
-                       std::string_view name) const;
+                       std::string_view name) const noexcept;
   void begin_label(VkCommandBuffer cmd, std::string_view label) const;
   void end_label(VkCommandBuffer cmd) const;
   void insert_label(VkCommandBuffer cmd, std::string_view label) const;

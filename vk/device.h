@@ -40,7 +40,7 @@ class Device {
   // Gives the object a debug-utils name (shown by validation messages and
   // capture tools); no-op without the extension.
   template <typename Handle>
-  void set_name(VkObjectType type, Handle handle, std::string_view name) const {
+  void set_name(VkObjectType type, Handle handle, std::string_view name) const noexcept {
     debug_utils_.set_object_name(device_, type, handle_bits(handle), name);
   }
 

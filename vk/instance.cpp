@@ -120,8 +120,13 @@ Instance::Instance(const InstanceOptions& options) : state_(std::make_unique<Mes
     info.pNext = &messenger_info;
     if (sync_validation) messenger_info.pNext = &features;
   }
-  check(vkCreateInstance(&info, nullptr, &instance_), "vkCreateInstance",
-        "creating the Vulkan " + version_string(api_version_) + " instance");
+  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    throw Error(ErrorKind::kNotFound, created,
+                describe_failure(created, "vkCreateInstance", "creating the Vulkan instance") +
+                    ": no Vulkan driver found (lavapipe: mesa-vulkan-drivers)");
+  }
+  check(created, "vkCreateInstance", "creating the Vulkan " + version_string(api_version_) + " instance");
 
   debug_utils_ = DebugUtils(instance_, debug_utils);
   if (debug_utils) {

@@ -132,8 +132,9 @@ std::string version_string(std::uint32_t v) {
 }
 
 std::string DeviceInfo::describe() const {
-  std::string out = "#" + std::to_string(index) + " " + name + " [" + device_type_name(type) +
-                    ", Vulkan " + version_string(api_version);
+  std::string out = "#";
+  out += std::to_string(index);
+  out += " " + name + " [" + device_type_name(type) + ", Vulkan " + version_string(api_version);
   if (!driver_name.empty()) out += ", " + driver_name;
   if (!driver_info.empty()) out += " " + driver_info;
   if (!usable()) out += ", unusable: needs Vulkan 1.1 and a compute queue";

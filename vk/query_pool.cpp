@@ -66,10 +66,17 @@ std::vector<std::uint64_t> TimestampQueryPool::read_ticks(std::uint32_t first,
                                           std::to_string(count_));
   }
   std::vector<std::uint64_t> ticks(n);
-  check(vkGetQueryPoolResults(device_, pool_, first, n, n * sizeof(std::uint64_t), ticks.data(),
-                              sizeof(std::uint64_t),
-                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-        "vkGetQueryPoolResults", "reading timestamp queries");
+  // No WAIT_BIT: waiting on a query that was never written can hang, so the
+  // caller waits on the submission's fence first and we report VK_NOT_READY.
+  const VkResult result = vkGetQueryPoolResults(device_, pool_, first, n,
+                                                n * sizeof(std::uint64_t), ticks.data(),
+                                                sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT);
+  if (result == VK_NOT_READY) {
+    fail(ErrorKind::kInvalidArgument,
+         "timestamp queries [" + std::to_string(first) + ", " + std::to_string(first + n) +
+             ") are not available: were they written, and was the submission's fence waited on?");
+  }
+  check(result, "vkGetQueryPoolResults", "reading timestamp queries");
   const std::uint64_t mask = valid_mask(valid_bits_);
   for (std::uint64_t& t : ticks) t &= mask;
   return ticks;

@@ -29,8 +29,9 @@ class TimestampQueryPool {
   bool supported() const noexcept { return valid_bits_ > 0 && period_ns_ > 0.0f; }
   float period_ns() const noexcept { return period_ns_; }
 
-  // Raw ticks of queries [first, first + n), masked to timestampValidBits;
-  // waits for them. Empty when unsupported.
+  // Raw ticks of queries [first, first + n), masked to timestampValidBits.
+  // Call after waiting on the fence of the submission that wrote them.
+  // Empty when unsupported.
   std::vector<std::uint64_t> read_ticks(std::uint32_t first, std::uint32_t n) const;
   // Time between two written timestamps (handles counter wrap-around).
   std::optional<double> elapsed_ns(std::uint32_t begin, std::uint32_t end) const;

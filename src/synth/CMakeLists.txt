@@ -1,1 +1,21 @@
-# synth: filled in by its owner.
+# Synthetic face sequences with exact ground truth (cca-synth): a textured
+# Candide face rendered over a background along a state trajectory.
+add_library(facesynth STATIC
+  background.cpp
+  degradations.cpp
+  face_features.cpp
+  face_renderer.cpp
+  face_texture.cpp
+  noise.cpp
+  overlay.cpp
+  overlay_video.cpp
+  paint.cpp
+  photo_texture.cpp
+  scene.cpp
+  sequence.cpp
+  texture_space.cpp
+  trajectory.cpp
+  video_output.cpp
+)
+target_include_directories(facesynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(facesynth PUBLIC facetrack PRIVATE cca_warnings)

@@ -1,0 +1,47 @@
+#pragma once
+// What a real camera and scene do to the clean rendering, each optional and
+// deterministic for the seed: a moving occluder passing over part of the face,
+// slow multiplicative brightness drift, and grey-level Gaussian sensor noise
+// (applied in that order; lossy encoding comes after, in the video writer).
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace face::synth {
+
+struct DegradationOptions {
+  float noise_sigma = 0.0f;        // σ of the added grey-level noise, in 0..255 units (0: none)
+  float gain_drift = 0.0f;         // largest relative brightness change, e.g. 0.2 = ±20% (0: none)
+  bool occlusion = false;          // whether an occluder passes over the face
+  float occlusion_start = 0.4f;    // when it starts crossing, as a fraction of the sequence
+  float occlusion_end = 0.6f;      // when it has crossed
+  float occlusion_size = 0.6f;     // its width as a fraction of the face's width in the image
+
+  void Check() const;  // throws std::invalid_argument with a one-line reason
+};
+
+class Degrader {
+ public:
+  Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed);
+
+  // Degrades frame `f` in place. `face_mask` (CV_8U) marks the face's pixels
+  // and `vertices_in_image` its mesh, to aim the occluder. Returns the fraction
+  // of the face's pixels the occluder hides (0 when none).
+  float apply(int f, cv::Mat& bgr, const cv::Mat& face_mask, const std::vector<Eigen::Vector2f>& vertices_in_image);
+
+ private:
+  float occlude(int f, cv::Mat& bgr, const cv::Mat& face_mask, const std::vector<Eigen::Vector2f>& vertices_in_image);
+
+  DegradationOptions options_;
+  int frames_;
+  double fps_;
+  std::uint32_t seed_;
+  std::vector<double> gain_;  // per frame
+  float occluder_height_ = 0.5f;  // crossing height within the face's box, 0 top .. 1 bottom
+  cv::Mat occluder_texture_;
+};
+
+}  // namespace face::synth

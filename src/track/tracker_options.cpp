@@ -1,0 +1,24 @@
+#include "track/tracker_options.h"
+
+#include "track/stages.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace face {
+
+void TrackerOptions::Check() const {
+  variant_stages(variant);  // throws for a variant other than 1, 2, 3
+  auto fail = [](const std::string& what) { throw std::invalid_argument("tracker option " + what); };
+  if (iterations < 1 || iterations > 100) fail("iterations must be in 1..100");
+  if (!(alpha >= 0.0f && alpha <= 1.0f)) fail("alpha must be in [0, 1]");
+  if (!(perturbation.rotation_deg > 0.0f && perturbation.rotation_deg <= 45.0f))
+    fail("rotation range must be in (0, 45] degrees");
+  if (!(perturbation.translation_face_widths > 0.0f && perturbation.translation_face_widths <= 0.5f))
+    fail("translation range must be in (0, 0.5] face widths");
+  if (!(lost_residual > 0.0f)) fail("lost_residual must be positive");
+  if (!(min_valid_fraction >= 0.0f && min_valid_fraction <= 1.0f)) fail("min_valid_fraction must be in [0, 1]");
+  regression.Check();
+}
+
+}  // namespace face

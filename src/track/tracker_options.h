@@ -1,0 +1,34 @@
+#pragma once
+// Everything that tunes the tracker, with the paper's values as defaults.
+
+#include "cca/options.h"
+#include "track/state_limits.h"
+
+namespace face {
+
+struct TrackerOptions {
+  int variant = 3;        // paper section 4; 3 SFIs is the most precise
+  int iterations = 5;     // eq. 10 iterations per stage and frame (paper: 5)
+  float alpha = 0.99f;    // reference update x_ref ← α·x_ref + (1−α)·x̂ (eq. 11)
+  unsigned seed = 1;      // training-grid combinations
+  PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
+  // How G is regularized: A1 has far more columns than rows, so the plain fit
+  // interpolates the training set; damping its small singular directions is
+  // what makes G generalize to frames it has not seen.
+  cca::RegressionOptions regression = default_regression();
+  // success = 0 when the normalized SFI_1 residual (rms residual over the
+  // reference's standard deviation; ~√2 for an unrelated image) exceeds this.
+  float lost_residual = 0.9f;
+  // ... or when fewer than this fraction of SFI_1 pixels can be sampled.
+  float min_valid_fraction = 0.5f;
+
+  static cca::RegressionOptions default_regression() {
+    cca::RegressionOptions r;
+    r.ridge = 1e-3;
+    return r;
+  }
+  // Throws std::invalid_argument naming the offending field.
+  void Check() const;
+};
+
+}  // namespace face

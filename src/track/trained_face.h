@@ -1,0 +1,37 @@
+#pragma once
+// Training on the first frame (paper section 3.2), on the host with Eigen: the
+// reference SFIs x_ref = W(g(b0), Y0) and, for each stage of the variant, the
+// regression matrix G learned from perturbed states around b0.
+
+#include "cca/regression.h"
+#include "geometry/camera.h"
+#include "model/face_geometry.h"
+#include "track/sfi_sampler.h"
+#include "track/stages.h"
+#include "track/tracker_options.h"
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <vector>
+
+namespace face {
+
+// One trained stage: an SFI, the state entries it updates, and G.
+struct LinearStage {
+  SfiKind sfi;
+  std::vector<int> params;
+  cca::RegressionModel regression;
+};
+
+struct TrainedFace {
+  std::vector<LinearStage> stages;
+  std::array<std::vector<float>, kSfiKindCount> reference;  // x_ref per SFI; empty when unused
+  double training_seconds = 0;
+};
+
+// Throws std::invalid_argument when too little of the initial face can be sampled.
+TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const State& b0,
+                       const cv::Mat& first_grey, const TrackerOptions& options, const SfiLayouts& layouts);
+
+}  // namespace face

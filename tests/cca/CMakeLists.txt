@@ -1,0 +1,7 @@
+# Tests for cca/: each checks against an answer computed independently
+# (theory, a direct eigenproblem, CompleteOrthogonalDecomposition, BDCSVD).
+cca_add_test(cca_spectrum_test SOURCES spectrum_test.cpp LIBS cca)
+cca_add_test(cca_correlation_test SOURCES correlation_test.cpp LIBS cca)
+cca_add_test(cca_regression_test SOURCES regression_test.cpp LIBS cca)
+cca_add_test(cca_regularization_test SOURCES regularization_test.cpp LIBS cca)
+cca_add_test(cca_options_test SOURCES options_test.cpp LIBS cca)

@@ -1,0 +1,193 @@
+// The tracker on rendered frames whose true state is known exactly.
+#include "model/mesh_orientation.h"
+#include "synth/face_renderer.h"
+#include "synth/face_texture.h"
+#include "synth/texture_space.h"
+#include "test_data.h"
+#include "track/init_fit.h"
+#include "track/tracker.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace face {
+namespace {
+
+class Scene {
+ public:
+  Scene() : geometry_(testing::candide(), {}), camera_(Camera::default_for(360, 288)) {
+    const auto space = synth::TextureSpace::for_model(testing::candide());
+    renderer_ = std::make_unique<synth::FaceRenderer>(outward_triangles(testing::candide()),
+                                                      synth::procedural_face_texture(testing::candide(), space, 3),
+                                                      synth::texture_coords(testing::candide(), space));
+    background_.create(288, 360, CV_8UC3);
+    cv::RNG rng(4);
+    rng.fill(background_, cv::RNG::UNIFORM, 40, 200);
+    cv::GaussianBlur(background_, background_, {0, 0}, 3.0);
+  }
+
+  cv::Mat grey_at(const State& b) const {
+    cv::Mat frame = background_.clone();
+    std::vector<Vec3> in_camera;
+    geometry_.vertices_in_camera(b, in_camera);
+    renderer_->render(in_camera, camera_, frame);
+    cv::Mat grey;
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    return grey;
+  }
+
+  // Mean vertex distance between two states, as a fraction of the face width on screen.
+  double vertex_error(const State& a, const State& b) const {
+    std::vector<Eigen::Vector2f> pa, pb;
+    geometry_.vertices_in_image(a, camera_, pa);
+    geometry_.vertices_in_image(b, camera_, pb);
+    float lo = 1e9f, hi = -1e9f;
+    double sum = 0;
+    for (size_t v = 0; v < pa.size(); ++v) {
+      sum += (pa[v] - pb[v]).norm();
+      lo = std::min(lo, pb[v].x());
+      hi = std::max(hi, pb[v].x());
+    }
+    return sum / static_cast<double>(pa.size()) / (hi - lo);
+  }
+
+  const FaceGeometry& geometry() const { return geometry_; }
+  const Camera& camera() const { return camera_; }
+
+ private:
+  FaceGeometry geometry_;
+  Camera camera_;
+  std::unique_ptr<synth::FaceRenderer> renderer_;
+  cv::Mat background_;
+};
+
+State start_state() {
+  State b = State::Zero();
+  b[kTz] = 3.6f;  // the face about 120 px wide in a 360×288 frame
+  return b;
+}
+
+// A smooth head motion with mouth and brow activity and one blink.
+State trajectory(int frame) {
+  const float t = static_cast<float>(frame) / 25.0f;
+  constexpr float k2pi = 2.0f * std::numbers::pi_v<float>;
+  State b = start_state();
+  b[kRy] = 15.0f * std::sin(k2pi * t / 2.4f);
+  b[kRx] = 6.0f * std::sin(k2pi * t / 3.1f + 0.5f);
+  b[kRz] = 5.0f * std::sin(k2pi * t / 2.7f + 1.0f);
+  b[kTx] = 0.08f * std::sin(k2pi * t / 3.3f);
+  b[kTy] = 0.05f * std::sin(k2pi * t / 2.9f + 2.0f);
+  b[kTz] = 3.6f + 0.15f * std::sin(k2pi * t / 4.0f);
+  b[kJawDrop] = 0.25f * (1.0f - std::cos(k2pi * t / 1.3f));
+  b[kBrowLowerer] = 0.2f * std::sin(k2pi * t / 1.9f);
+  b[kEyesClosed] = std::exp(-std::pow((t - 1.2f) / 0.08f, 2.0f));
+  return b;
+}
+
+TEST(Tracker, StaysPutOnTheTrainingFrame) {
+  const Scene scene;
+  const cv::Mat frame = scene.grey_at(start_state());
+  Tracker tracker(scene.geometry(), scene.camera(), start_state(), frame, {});
+  const TrackedFrame t = tracker.track(frame);
+  EXPECT_TRUE(t.success);
+  EXPECT_LT(scene.vertex_error(t.state, start_state()), 1e-3);
+  EXPECT_LT(t.normalized_residual, 0.05f);
+}
+
+TEST(Tracker, RecoversAKnownDisplacementInEveryVariant) {
+  const Scene scene;
+  const cv::Mat first = scene.grey_at(start_state());
+  State moved = start_state();
+  moved[kRy] = 6.0f;
+  moved[kRx] = -3.0f;
+  moved[kTx] = 0.05f;
+  const cv::Mat frame = scene.grey_at(moved);
+  for (int variant : {1, 2, 3}) {
+    TrackerOptions options;
+    options.variant = variant;
+    Tracker tracker(scene.geometry(), scene.camera(), start_state(), first, options);
+    const double before = scene.vertex_error(start_state(), moved);
+    const TrackedFrame t = tracker.track(frame);
+    EXPECT_LT(scene.vertex_error(t.state, moved), before / 5) << "variant " << variant;
+    EXPECT_NEAR(t.state[kRy], 6.0f, 1.5f) << "variant " << variant;
+  }
+}
+
+TEST(Tracker, MovesTheEyelidsTowardsTheTruthInEveryVariant) {
+  // A weak bound on purpose: a closing lid stretches texture
+  // rather than moving it, which a linear model learned from mesh moves over
+  // one frame reads only in part (the note has the figures, and those
+  // of the brow units, which variant 3 recovers worse still). The jaw
+  // is left out: opening the mouth uncovers a cavity that Candide has no
+  // triangles for; the 60-frame sequence below still moves it.
+  const Scene scene;
+  const cv::Mat first = scene.grey_at(start_state());
+  for (const auto& [unit, value] : {std::pair{kEyesClosed, 0.3f}}) {
+    State moved = start_state();
+    moved[unit] = value;
+    const cv::Mat frame = scene.grey_at(moved);
+    for (int variant : {1, 2, 3}) {
+      TrackerOptions options;
+      options.variant = variant;
+      Tracker tracker(scene.geometry(), scene.camera(), start_state(), first, options);
+      TrackedFrame t;
+      for (int k = 0; k < 3; ++k) t = tracker.track(frame);
+      EXPECT_LT(std::abs(t.state[unit] - value), 0.6f * value) << "unit " << unit << " variant " << variant;
+    }
+  }
+}
+
+TEST(Tracker, FollowsASixtyFrameSequence) {
+  const Scene scene;
+  Tracker tracker(scene.geometry(), scene.camera(), trajectory(0), scene.grey_at(trajectory(0)), {});
+  double worst = 0, sum = 0;
+  for (int f = 1; f < 60; ++f) {
+    const TrackedFrame t = tracker.track(scene.grey_at(trajectory(f)));
+    const double e = scene.vertex_error(t.state, trajectory(f));
+    EXPECT_TRUE(t.success) << "frame " << f;
+    worst = std::max(worst, e);
+    sum += e;
+  }
+  EXPECT_LT(sum / 59, 0.02);  // the target: mean vertex error ≤ 2% of the face width
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(Tracker, MarksAFrameWithoutAFaceAsLost) {
+  const Scene scene;
+  Tracker tracker(scene.geometry(), scene.camera(), start_state(), scene.grey_at(start_state()), {});
+  cv::Mat noise(288, 360, CV_8UC1);
+  cv::RNG(9).fill(noise, cv::RNG::UNIFORM, 0, 256);
+  const TrackedFrame t = tracker.track(noise);
+  EXPECT_FALSE(t.success);
+  EXPECT_LT(t.confidence, 0.5f);
+}
+
+TEST(InitFit, RecoversThePoseFromProjectedVertices) {
+  const Scene scene;
+  State truth = start_state();
+  truth[kRy] = 12.0f;
+  truth[kRz] = -6.0f;
+  truth[kTx] = 0.1f;
+  truth[kJawDrop] = 0.3f;
+  InitSpec spec;
+  spec.camera = scene.camera();
+  std::vector<Eigen::Vector2f> points;
+  scene.geometry().vertices_in_image(truth, scene.camera(), points);
+  spec.vertices_2d = points;
+  const InitialFace init = resolve_init(spec, testing::candide(), {360, 288});
+  EXPECT_LT(init.fit_rms_px, 0.5f);
+  EXPECT_NEAR(init.state[kRy], 12.0f, 1.0f);
+  EXPECT_NEAR(init.state[kRz], -6.0f, 0.5f);
+  EXPECT_NEAR(init.state[kTz], truth[kTz], 0.1f);
+  EXPECT_NEAR(init.state[kJawDrop], 0.3f, 0.05f);
+}
+
+TEST(InitFit, RejectsAnInitWithNothingToFit) {
+  EXPECT_THROW(resolve_init(InitSpec{}, testing::candide(), {360, 288}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace face

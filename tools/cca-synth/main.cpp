@@ -1,0 +1,114 @@
+// cca-synth: synthetic face sequences with exact ground truth, and mesh
+// overlays of any TRACK.csv on its video. Thin front end over src/synth.
+
+#include "common/tool_main.h"
+#include "model/model_locator.h"
+#include "model/wfm_parser.h"
+#include "synth/overlay_video.h"
+#include "synth/sequence.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+using face::synth::OverlayOptions;
+using face::synth::SynthOptions;
+
+void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec) {
+  auto& t = o.trajectory;
+  auto& d = o.degradation;
+  app.add_option("--out", o.out_dir, "Output folder (created): video.mp4|.avi, init.json, truth.csv");
+  app.add_option("--frames", t.frames, "Number of frames")->capture_default_str();
+  app.add_option("--seed", t.seed, "Seed for the face, background, motion and noise")->capture_default_str();
+  app.add_option("--width", o.width, "Frame width in pixels")->capture_default_str();
+  app.add_option("--height", o.height, "Frame height in pixels")->capture_default_str();
+  app.add_option("--fps", t.fps, "Frame rate")->capture_default_str();
+  app.add_option("--face-px", o.face_px, "Face width in pixels at the rest depth")->capture_default_str();
+  app.add_option("--max-yaw", t.max_yaw_deg, "Largest |yaw| in degrees")->capture_default_str();
+  app.add_option("--max-pitch", t.max_pitch_deg, "Largest |pitch| in degrees")->capture_default_str();
+  app.add_option("--max-roll", t.max_roll_deg, "Largest |roll| in degrees")->capture_default_str();
+  app.add_option("--max-shift", t.max_shift, "Largest sideways shift, in face widths (vertical: half)")
+      ->capture_default_str();
+  app.add_option("--depth-change", t.depth_change, "Largest depth change, as a fraction of the rest depth")
+      ->capture_default_str();
+  app.add_option("--animation", t.animation, "Expression amount: scales every unit's range (0: still face)")
+      ->capture_default_str();
+  app.add_option("--blink-rate", t.blink_rate, "Blinks per second (0: none)")->capture_default_str();
+  app.add_option("--noise", d.noise_sigma, "Grey-level Gaussian noise sigma (0-255 units)")->capture_default_str();
+  app.add_option("--gain-drift", d.gain_drift, "Slow brightness drift, largest relative change (0.2 = +-20%)")
+      ->capture_default_str();
+  app.add_flag("--occlusion", d.occlusion, "An occluder crosses the face during the occlusion range");
+  app.add_option("--occlusion-start", d.occlusion_start, "Occlusion starts, as a fraction of the sequence")
+      ->capture_default_str();
+  app.add_option("--occlusion-end", d.occlusion_end, "Occlusion ends, as a fraction of the sequence")
+      ->capture_default_str();
+  app.add_option("--occlusion-size", d.occlusion_size, "Occluder width, in face widths")->capture_default_str();
+  app.add_option("--codec", codec, "h264 (.mp4), mjpeg (.avi) or none (lossless FFV1 .avi)")->capture_default_str();
+  app.add_option("--texture-photo", o.texture_photo, "Take the face texture from this photo ...");
+  app.add_option("--texture-init", o.texture_init, "... placed by the vertices_2d of this INIT.json");
+  app.add_flag("--overlay", o.overlay, "Also write overlay.mp4|.avi with the true mesh drawn");
+}
+
+// One line per update on a terminal, nothing in logs.
+face::synth::Progress progress_printer() {
+  if (!::isatty(STDERR_FILENO)) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [start](int done, int total) {
+    if (done % 10 != 0 && done != total) return;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\rcca-synth: frame %d/%d (%.0f fps)%s", done, total, seconds > 0 ? done / seconds : 0.0,
+                 done == total ? "\n" : "");
+  };
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Synthetic face sequences with exact ground truth (video, init.json, truth.csv),\n"
+               "and mesh overlays of any TRACK.csv on its video.\n"
+               "  cca-synth --out DIR [options]\n"
+               "  cca-synth overlay VIDEO TRACK.csv OUT [--png-every N --png-dir DIR]"};
+  // Usage errors as one line, like every other failure.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return "cca-synth: error: " + std::string(e.what()) + "\n"; });
+  std::string model_path;
+  app.add_option("--model", model_path, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed)");
+  SynthOptions options;
+  std::string codec = "h264";
+  add_sequence_options(app, options, codec);
+
+  OverlayOptions overlay;
+  CLI::App* overlay_app = app.add_subcommand("overlay", "Draw the mesh of a TRACK.csv on its video");
+  overlay_app->add_option("VIDEO", overlay.video, "Input video")->required();
+  overlay_app->add_option("TRACK", overlay.track_csv, "TRACK.csv (or truth.csv) with the mesh per frame")->required();
+  overlay_app->add_option("OUT", overlay.out, "Output video (.avi: MJPEG, otherwise H.264)")->required();
+  overlay_app->add_option("--png-every", overlay.png_every, "Also save every N-th frame as PNG")->capture_default_str();
+  overlay_app->add_option("--png-dir", overlay.png_dir, "Folder for the PNGs (created)");
+  overlay_app->add_option("--model", model_path, "candide3.wfm");
+  app.require_subcommand(0, 1);
+
+  const auto body = [&] {
+    if (overlay_app->parsed()) {
+      overlay.Check();
+      const face::CandideModel model = face::load_wfm(face::locate_model(model_path));
+      const int frames = face::synth::write_overlay_video(model, overlay);
+      std::cout << "cca-synth: drew " << frames << " frames into " << overlay.out.string() << "\n";
+      return 0;
+    }
+    options.codec = face::synth::parse_codec(codec);
+    options.Check();
+    const face::CandideModel model = face::load_wfm(face::locate_model(model_path));
+    const auto start = std::chrono::steady_clock::now();
+    const auto video = face::synth::write_synthetic_sequence(model, options, progress_printer());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "cca-synth: wrote " << options.trajectory.frames << " frames (" << ms / options.trajectory.frames
+              << " ms each) to " << video.string() << ", init.json, truth.csv\n";
+    return 0;
+  };
+  CCA_TOOL_MAIN(app, argc, argv, "cca-synth", body);
+}
