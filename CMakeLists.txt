@@ -18,6 +18,11 @@ option(CCA_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 add_library(cca_warnings INTERFACE)
 target_compile_options(cca_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict errors on std::string concatenation at -O3
+# (GCC bug 105651), so that warning is off for it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(cca_warnings INTERFACE -Wno-restrict)
+endif()
 if(CCA_WERROR)
   target_compile_options(cca_warnings INTERFACE -Werror)
 endif()

@@ -4,12 +4,23 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <system_error>
 
 namespace face {
 
+namespace {
+
+// FFmpeg prints its own complaints (e.g. "moov atom not found") on standard
+// error; ours already say what failed, so theirs are silenced unless the user
+// asks for them through OpenCV's variable.
+void quiet_ffmpeg() { ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0); }
+
+}  // namespace
+
 VideoReader::VideoReader(const std::filesystem::path& path) : path_(path) {
+  quiet_ffmpeg();
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("video '" + path.string() + "' does not exist");
   if (!capture_.open(path.string(), cv::CAP_FFMPEG) || !capture_.isOpened())
     throw std::runtime_error("cannot open '" + path.string() + "' as a video");
@@ -49,6 +60,7 @@ cv::Mat to_grey(const cv::Mat& frame) {
 
 AtomicVideoWriter::AtomicVideoWriter(std::filesystem::path target, double fps, cv::Size size, VideoCodec codec)
     : target_(std::move(target)), temporary_(temporary_path_for(target_)), size_(size) {
+  quiet_ffmpeg();
   const int fourcc = codec == VideoCodec::kH264 ? cv::VideoWriter::fourcc('a', 'v', 'c', '1')
                                                  : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   if (!writer_.open(temporary_.string(), cv::CAP_FFMPEG, fourcc, fps, size, true) || !writer_.isOpened())

@@ -28,22 +28,29 @@ cv::Mat procedural_background(cv::Size size, std::uint32_t seed) {
   // Pictures, shelves and boxes: rectangles of their own colour and texture.
   const int shapes = rng.uniform(7, 13);
   for (int i = 0; i < shapes; ++i) {
-    const float w = static_cast<float>(rng.uniform(0.05, 0.35)) * scale, h = static_cast<float>(rng.uniform(0.03, 0.3)) * scale;
+    const float w = static_cast<float>(rng.uniform(0.05, 0.35)) * scale,
+                h = static_cast<float>(rng.uniform(0.03, 0.3)) * scale;
     const cv::Point2f corner(static_cast<float>(rng.uniform(-0.1, 1.0)) * static_cast<float>(size.width),
                              static_cast<float>(rng.uniform(-0.1, 1.0)) * static_cast<float>(size.height));
     const cv::Vec3f colour(static_cast<float>(rng.uniform(20, 240)), static_cast<float>(rng.uniform(20, 240)),
                            static_cast<float>(rng.uniform(20, 240)));
+    const std::vector<cv::Point2f> corners{corner, corner + cv::Point2f(w, 0), corner + cv::Point2f(w, h),
+                                           corner + cv::Point2f(0, h)};
+    const cv::Rect box = cv::boundingRect(corners) & cv::Rect(0, 0, size.width, size.height);
+    if (box.width < 2 || box.height < 2) continue;
     cv::Mat mask = blank_mask(canvas);
-    fill_polygon(mask, {corner, corner + cv::Point2f(w, 0), corner + cv::Point2f(w, h), corner + cv::Point2f(0, h)});
-    cv::Mat textured(size, CV_32FC3, cv::Scalar(colour[0], colour[1], colour[2]));
-    modulate(textured, fractal_noise(size, static_cast<float>(rng.uniform(0.02, 0.1)) * scale, 3, rng), 0.25f);
-    const cv::Mat alpha = mask * 0.9;
-    cv::Mat alpha3;
-    cv::merge(std::vector<cv::Mat>{alpha, alpha, alpha}, alpha3);
-    canvas = canvas.mul(cv::Scalar::all(1.0) - alpha3) + textured.mul(alpha3);
+    fill_polygon(mask, corners, 0.9f);
+    cv::Mat textured(box.size(), CV_32FC3, cv::Scalar(colour[0], colour[1], colour[2]));
+    modulate(textured, fractal_noise(box.size(), static_cast<float>(rng.uniform(0.02, 0.1)) * scale, 3, rng), 0.25f);
+    cv::Mat region = canvas(box);
+    for (int y = 0; y < box.height; ++y) {
+      auto* c = region.ptr<cv::Vec3f>(y);
+      const auto* t = textured.ptr<cv::Vec3f>(y);
+      const auto* a = mask.ptr<float>(box.y + y) + box.x;
+      for (int x = 0; x < box.width; ++x) c[x] = c[x] * (1.0f - a[x]) + t[x] * a[x];
+    }
     cv::Mat frame_edge = blank_mask(canvas);
-    stroke(frame_edge, {corner, corner + cv::Point2f(w, 0), corner + cv::Point2f(w, h), corner + cv::Point2f(0, h)},
-           static_cast<float>(rng.uniform(1.0, 4.0)), 1.0f, true);
+    stroke(frame_edge, corners, static_cast<float>(rng.uniform(1.0, 4.0)), 1.0f, true);
     blend(canvas, frame_edge, colour * 0.4f, 0.8f);
   }
   // Fine grain everywhere.

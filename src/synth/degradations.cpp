@@ -38,7 +38,8 @@ Degrader::Degrader(const DegradationOptions& options, int frames, double fps, st
   for (int y = 0; y < 256; ++y)
     for (int x = 0; x < 256; ++x) {
       const float shade = 1.0f + 0.2f * grain.at<float>(y, x);
-      for (int c = 0; c < 3; ++c) occluder_texture_.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(colour[c] * shade);
+      for (int c = 0; c < 3; ++c)
+        occluder_texture_.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(colour[c] * shade);
     }
 }
 

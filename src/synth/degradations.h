@@ -13,12 +13,12 @@
 namespace face::synth {
 
 struct DegradationOptions {
-  float noise_sigma = 0.0f;        // σ of the added grey-level noise, in 0..255 units (0: none)
-  float gain_drift = 0.0f;         // largest relative brightness change, e.g. 0.2 = ±20% (0: none)
-  bool occlusion = false;          // whether an occluder passes over the face
-  float occlusion_start = 0.4f;    // when it starts crossing, as a fraction of the sequence
-  float occlusion_end = 0.6f;      // when it has crossed
-  float occlusion_size = 0.6f;     // its width as a fraction of the face's width in the image
+  float noise_sigma = 0.0f;      // σ of the added grey-level noise, in 0..255 units (0: none)
+  float gain_drift = 0.0f;       // largest relative brightness change, e.g. 0.2 = ±20% (0: none)
+  bool occlusion = false;        // whether an occluder passes over the face
+  float occlusion_start = 0.4f;  // when it starts crossing, as a fraction of the sequence
+  float occlusion_end = 0.6f;    // when it has crossed
+  float occlusion_size = 0.6f;   // its width as a fraction of the face's width in the image
 
   void Check() const;  // throws std::invalid_argument with a one-line reason
 };
@@ -39,7 +39,7 @@ class Degrader {
   int frames_;
   double fps_;
   std::uint32_t seed_;
-  std::vector<double> gain_;  // per frame
+  std::vector<double> gain_;      // per frame
   float occluder_height_ = 0.5f;  // crossing height within the face's box, 0 top .. 1 bottom
   cv::Mat occluder_texture_;
 };

@@ -11,11 +11,11 @@ namespace {
 
 // Candide-3 vertex numbers of one side's features (+x: the face's own left).
 struct Side {
-  float sign;                                    // +1 left, −1 right
+  float sign;  // +1 left, −1 right
   int brow_inner, brow_low, brow_top, brow_outer;
   int eye_inner, eye_outer, lid_top, lid_bottom;  // corners and lid margins at mid-eye
   int lid_top_inner, lid_top_outer, lid_bottom_inner, lid_bottom_outer;
-  std::array<int, 4> pupil;                      // the pupil square
+  std::array<int, 4> pupil;  // the pupil square
   int nostril, ala, nose_side;
   int lip_corner, upper_lip, lip_peak, inner_upper, inner_lower, lower_lip;
 };
@@ -32,7 +32,8 @@ cv::Point2f mid(const cv::Point2f& a, const cv::Point2f& b) { return 0.5f * (a +
 // Control point that makes a quadratic Bézier from a to b pass through m.
 cv::Point2f through(const cv::Point2f& a, const cv::Point2f& m, const cv::Point2f& b) { return 2.0f * m - mid(a, b); }
 
-std::vector<cv::Point2f> concat(std::vector<cv::Point2f> a, const std::vector<cv::Point2f>& b) {
+// The outline between two curves with common ends: a, then b backwards.
+std::vector<cv::Point2f> outline(std::vector<cv::Point2f> a, const std::vector<cv::Point2f>& b) {
   a.insert(a.end(), b.rbegin(), b.rend());
   return a;
 }
@@ -65,6 +66,33 @@ void hair_strokes(FeatureCanvas& c, const cv::Mat& region, const cv::Vec3f& colo
   }
   blend(c.bgr, strokes.mul(region), colour * 0.6f, opacity);
   blend(c.bgr, lighter.mul(region), colour * 1.6f, 0.5f * opacity);
+}
+
+// Iris inscribed in the pupil square, so that eyeball yaw moves all of it;
+// radial streaks, a darker limbal ring, the pupil and a catch light.
+void paint_iris(FeatureCanvas& c, const Side& s, const cv::Mat& pupil_square) {
+  cv::Point2f centre(0, 0);
+  for (int v : s.pupil) centre += 0.25f * c.at(v);
+  const float radius = 0.48f * std::min(std::abs(c.at(s.pupil[0]).x - c.at(s.pupil[2]).x),
+                                        std::abs(c.at(s.pupil[0]).y - c.at(s.pupil[1]).y));
+  cv::Mat iris = blank_mask(c.bgr), streaks = blank_mask(c.bgr), ring = blank_mask(c.bgr), pupil = blank_mask(c.bgr),
+          glint = blank_mask(c.bgr);
+  fill_circle(iris, centre, radius);
+  iris = iris.mul(pupil_square);
+  for (int k = 0; k < 36; ++k) {
+    const float a =
+        static_cast<float>(k) * static_cast<float>(CV_PI) / 18.0f + static_cast<float>(c.rng.uniform(0.0, 0.15));
+    const cv::Point2f d(std::cos(a), std::sin(a));
+    stroke(streaks, {centre + 0.35f * radius * d, centre + 0.95f * radius * d}, 1.0f, k % 2 ? 1.0f : 0.6f);
+  }
+  circle_outline(ring, centre, 0.92f * radius, 0.18f * radius);
+  fill_circle(pupil, centre, 0.4f * radius);
+  fill_circle(glint, centre + cv::Point2f(-0.35f * radius, -0.35f * radius), 0.16f * radius);
+  blend(c.bgr, iris, c.look.iris, 1.0f, 0.5f);
+  blend(c.bgr, streaks.mul(iris), c.look.iris * 1.5f, 0.5f);
+  blend(c.bgr, ring.mul(iris), c.look.iris * 0.45f, 0.8f, 0.6f);
+  blend(c.bgr, pupil.mul(iris), cv::Vec3f(12, 12, 14), 1.0f, 0.4f);
+  blend(c.bgr, glint.mul(iris), cv::Vec3f(250, 250, 250), 0.9f, 0.4f);
 }
 
 }  // namespace
@@ -104,7 +132,7 @@ void paint_brows(FeatureCanvas& c) {
     const auto top = bezier(inner_top, through(inner_top, c.at(s.brow_top), outer), outer);
     const auto bottom = bezier(inner_bottom, through(inner_bottom, c.at(s.brow_low), outer), outer);
     cv::Mat brow = blank_mask(c.bgr);
-    fill_polygon(brow, concat(top, bottom));
+    fill_polygon(brow, outline(top, bottom));
     blend(c.bgr, brow, c.look.brow, 0.55f, 2.0f);
     cv::GaussianBlur(brow, brow, cv::Size(), 1.0);
     // Hairs lean outwards and up from the inner end, flatter towards the tail.
@@ -127,9 +155,8 @@ void paint_eyes(FeatureCanvas& c) {
     // Shadow of the brow ridge over the lid, and the lid crease.
     const cv::Point2f lid_top = c.at(s.lid_top);
     cv::Mat socket = blank_mask(c.bgr);
-    cv::ellipse(socket, subpixel(mid(inner, outer) + cv::Point2f(0, -c.texels(0.02f))),
-                cv::Size(static_cast<int>(0.6f * eye_width) << kPaintShift, static_cast<int>(c.texels(0.075f)) << kPaintShift),
-                0, 0, 360, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+    fill_ellipse(socket, mid(inner, outer) + cv::Point2f(0, -c.texels(0.02f)),
+                 cv::Size2f(0.6f * eye_width, c.texels(0.075f)));
     blend(c.bgr, socket, c.look.skin * 0.72f, 0.45f, c.texels(0.03f));
     cv::Mat crease = blank_mask(c.bgr);
     stroke(crease, bezier(inner, lid_top + cv::Point2f(0, -c.texels(0.06f)), outer + cv::Point2f(0, -c.texels(0.01f))),
@@ -144,44 +171,15 @@ void paint_eyes(FeatureCanvas& c) {
     white = white.mul(eye_surface);
     blend(c.bgr, white, sclera, 1.0f, 0.6f);
     cv::Mat corners = blank_mask(c.bgr);
-    cv::circle(corners, subpixel(inner), static_cast<int>(0.2f * eye_width) << kPaintShift, cv::Scalar(1), cv::FILLED,
-               cv::LINE_AA, kPaintShift);
-    cv::circle(corners, subpixel(outer), static_cast<int>(0.2f * eye_width) << kPaintShift, cv::Scalar(0.7),
-               cv::FILLED, cv::LINE_AA, kPaintShift);
+    fill_circle(corners, inner, 0.2f * eye_width);
+    fill_circle(corners, outer, 0.2f * eye_width, 0.7f);
     cv::GaussianBlur(corners, corners, cv::Size(), 0.08 * eye_width);
     blend(c.bgr, corners.mul(white), sclera * 0.7f, 0.8f);
     cv::Mat caruncle = blank_mask(c.bgr);
-    cv::circle(caruncle, subpixel(inner + (outer - inner) * 0.06f), static_cast<int>(0.06f * eye_width) << kPaintShift,
-               cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+    fill_circle(caruncle, inner + (outer - inner) * 0.06f, 0.06f * eye_width);
     blend(c.bgr, caruncle.mul(eye_surface), pink, 0.8f, 1.0f);
 
-    // Iris inscribed in the pupil square, so that eyeball yaw moves all of it;
-    // radial streaks, a darker limbal ring, the pupil and a catch light.
-    cv::Point2f centre(0, 0);
-    for (int v : s.pupil) centre += 0.25f * c.at(v);
-    const float radius = 0.48f * std::min(std::abs(c.at(s.pupil[0]).x - c.at(s.pupil[2]).x),
-                                          std::abs(c.at(s.pupil[0]).y - c.at(s.pupil[1]).y));
-    cv::Mat iris = blank_mask(c.bgr), streaks = blank_mask(c.bgr), ring = blank_mask(c.bgr), pupil = blank_mask(c.bgr),
-            glint = blank_mask(c.bgr);
-    cv::circle(iris, subpixel(centre), static_cast<int>(radius * (1 << kPaintShift)), cv::Scalar(1), cv::FILLED,
-               cv::LINE_AA, kPaintShift);
-    iris = iris.mul(pupil_square);
-    for (int k = 0; k < 36; ++k) {
-      const float a = static_cast<float>(k) * static_cast<float>(CV_PI) / 18.0f + static_cast<float>(c.rng.uniform(0.0, 0.15));
-      const cv::Point2f d(std::cos(a), std::sin(a));
-      stroke(streaks, {centre + 0.35f * radius * d, centre + 0.95f * radius * d}, 1.0f, k % 2 ? 1.0f : 0.6f);
-    }
-    cv::circle(ring, subpixel(centre), static_cast<int>(0.92f * radius * (1 << kPaintShift)), cv::Scalar(1),
-               std::max(1, static_cast<int>(0.18f * radius)), cv::LINE_AA, kPaintShift);
-    cv::circle(pupil, subpixel(centre), static_cast<int>(0.4f * radius * (1 << kPaintShift)), cv::Scalar(1), cv::FILLED,
-               cv::LINE_AA, kPaintShift);
-    cv::circle(glint, subpixel(centre + cv::Point2f(-0.35f * radius, -0.35f * radius)),
-               static_cast<int>(0.16f * radius * (1 << kPaintShift)), cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
-    blend(c.bgr, iris, c.look.iris, 1.0f, 0.5f);
-    blend(c.bgr, streaks.mul(iris), c.look.iris * 1.5f, 0.5f);
-    blend(c.bgr, ring.mul(iris), c.look.iris * 0.45f, 0.8f, 0.6f);
-    blend(c.bgr, pupil.mul(iris), cv::Vec3f(12, 12, 14), 1.0f, 0.4f);
-    blend(c.bgr, glint.mul(iris), cv::Vec3f(250, 250, 250), 0.9f, 0.4f);
+    paint_iris(c, s, pupil_square);
 
     // Lash line along the upper lid margin, a finer line along the lower one.
     cv::Mat lashes = blank_mask(c.bgr), lower = blank_mask(c.bgr);
@@ -193,8 +191,9 @@ void paint_eyes(FeatureCanvas& c) {
     blend(c.bgr, lower, c.look.skin * 0.55f, 0.7f, 0.6f);
     // A soft shadow under the eye.
     cv::Mat under = blank_mask(c.bgr);
-    stroke(under, bezier(inner + cv::Point2f(0, c.texels(0.03f)), c.at(s.lid_bottom) + cv::Point2f(0, c.texels(0.07f)),
-                         outer + cv::Point2f(0, c.texels(0.02f))),
+    stroke(under,
+           bezier(inner + cv::Point2f(0, c.texels(0.03f)), c.at(s.lid_bottom) + cv::Point2f(0, c.texels(0.07f)),
+                  outer + cv::Point2f(0, c.texels(0.02f))),
            c.texels(0.02f));
     blend(c.bgr, under, c.look.skin * 0.7f, 0.35f, c.texels(0.012f));
   }
@@ -204,15 +203,15 @@ void paint_nose(FeatureCanvas& c) {
   for (const Side& s : kSides) {
     const cv::Point2f nostril = c.at(s.nostril), ala = c.at(s.ala);
     cv::Mat hole = blank_mask(c.bgr), groove = blank_mask(c.bgr);
-    cv::ellipse(hole, subpixel(nostril + cv::Point2f(0, c.texels(0.01f))),
-                cv::Size(static_cast<int>(c.texels(0.032f)) << kPaintShift, static_cast<int>(c.texels(0.016f)) << kPaintShift),
-                s.sign * 20.0, 0, 360, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+    fill_ellipse(hole, nostril + cv::Point2f(0, c.texels(0.01f)), cv::Size2f(c.texels(0.032f), c.texels(0.016f)),
+                 s.sign * 20.0f);
     blend(c.bgr, hole, cv::Vec3f(35, 38, 60), 0.9f, 1.2f);
     // The crease round the nose wing, and the fold from it towards the mouth.
     const cv::Point2f side = c.at(s.nose_side);
     stroke(groove, bezier(side, ala + cv::Point2f(s.sign * c.texels(0.05f), -c.texels(0.01f)), ala), c.texels(0.01f));
-    stroke(groove, bezier(ala + cv::Point2f(s.sign * c.texels(0.03f), 0), c.at(s.sign * 0.25f, -0.33f),
-                          c.at(s.sign * 0.27f, -0.47f)),
+    stroke(groove,
+           bezier(ala + cv::Point2f(s.sign * c.texels(0.03f), 0), c.at(s.sign * 0.25f, -0.33f),
+                  c.at(s.sign * 0.27f, -0.47f)),
            c.texels(0.012f), 0.6f);
     blend(c.bgr, groove, c.look.skin * 0.55f, 0.5f, c.texels(0.008f));
   }
@@ -223,13 +222,10 @@ void paint_nose(FeatureCanvas& c) {
   blend(c.bgr, bridge, c.look.skin * 0.7f, 0.45f, c.texels(0.02f));
   cv::Mat wings = blank_mask(c.bgr);
   for (const Side& s : kSides)
-    cv::circle(wings, subpixel(c.at(s.ala) + cv::Point2f(-s.sign * c.texels(0.02f), -c.texels(0.02f))),
-               static_cast<int>(c.texels(0.045f)) << kPaintShift, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+    fill_circle(wings, c.at(s.ala) + cv::Point2f(-s.sign * c.texels(0.02f), -c.texels(0.02f)), c.texels(0.045f));
   blend(c.bgr, wings, c.look.skin * 0.75f, 0.35f, c.texels(0.015f));
   cv::Mat tip = blank_mask(c.bgr);
-  cv::ellipse(tip, subpixel(c.at(5) + cv::Point2f(0, -c.texels(0.02f))),
-              cv::Size(static_cast<int>(c.texels(0.04f)) << kPaintShift, static_cast<int>(c.texels(0.03f)) << kPaintShift),
-              0, 0, 360, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+  fill_ellipse(tip, c.at(5) + cv::Point2f(0, -c.texels(0.02f)), cv::Size2f(c.texels(0.04f), c.texels(0.03f)));
   blend(c.bgr, tip, cv::Vec3f(235, 240, 250), 0.3f, c.texels(0.02f));
 }
 
@@ -250,21 +246,18 @@ void paint_mouth(FeatureCanvas& c) {
   }
   blend(c.bgr, wrinkles.mul(upper + lower), c.look.lip * 0.6f, 0.6f);
   cv::Mat shine = blank_mask(c.bgr);
-  cv::ellipse(shine, subpixel(c.at(0.0f, -0.49f)),
-              cv::Size(static_cast<int>(c.texels(0.07f)) << kPaintShift, static_cast<int>(c.texels(0.012f)) << kPaintShift),
-              0, 0, 360, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+  fill_ellipse(shine, c.at(0.0f, -0.49f), cv::Size2f(c.texels(0.07f), c.texels(0.012f)));
   blend(c.bgr, shine, cv::Vec3f(220, 225, 245), 0.35f, c.texels(0.01f));
-  stroke(line, {c.at(l.lip_corner) + cv::Point2f(c.texels(0.01f), 0), c.at(l.inner_upper), c.at(87), c.at(r.inner_upper),
-                c.at(r.lip_corner) - cv::Point2f(c.texels(0.01f), 0)},
+  stroke(line,
+         {c.at(l.lip_corner) + cv::Point2f(c.texels(0.01f), 0), c.at(l.inner_upper), c.at(87), c.at(r.inner_upper),
+          c.at(r.lip_corner) - cv::Point2f(c.texels(0.01f), 0)},
          c.texels(0.01f));
   blend(c.bgr, line, c.look.lip * 0.35f, 0.95f, 0.6f);
   // Philtrum ridges and the shadow under the lower lip.
   cv::Mat shade = blank_mask(c.bgr);
   stroke(shade, {c.at(0.035f, -0.39f), c.at(0.025f, -0.28f)}, c.texels(0.008f));
   stroke(shade, {c.at(-0.035f, -0.39f), c.at(-0.025f, -0.28f)}, c.texels(0.008f));
-  cv::ellipse(shade, subpixel(c.at(0.0f, -0.575f)),
-              cv::Size(static_cast<int>(c.texels(0.09f)) << kPaintShift, static_cast<int>(c.texels(0.02f)) << kPaintShift),
-              0, 0, 360, cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+  fill_ellipse(shade, c.at(0.0f, -0.575f), cv::Size2f(c.texels(0.09f), c.texels(0.02f)));
   blend(c.bgr, shade, c.look.skin * 0.65f, 0.35f, c.texels(0.01f));
   // The slits no triangle covers inside the lips show the mouth's inside in
   // the rendered frame (scene.h); give their texels that colour too.

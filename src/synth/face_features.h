@@ -23,7 +23,7 @@ struct FeatureCanvas {
   const FaceLook& look;
   cv::RNG& rng;
 
-  cv::Point2f at(int vertex) const;  // texel of a neutral vertex
+  cv::Point2f at(int vertex) const;        // texel of a neutral vertex
   cv::Point2f at(float x, float y) const;  // texel of a model-frame point
   float texels(float model_units) const { return space.texels(model_units); }
 };

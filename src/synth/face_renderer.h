@@ -23,8 +23,7 @@ class FaceRenderer {
  public:
   // `triangles` outward-oriented (face::outward_triangles); `texture` CV_8UC3;
   // `texture_coords` one texel position per model vertex.
-  FaceRenderer(std::vector<std::array<int, 3>> triangles, cv::Mat texture,
-               std::vector<Eigen::Vector2f> texture_coords);
+  FaceRenderer(std::vector<std::array<int, 3>> triangles, cv::Mat texture, std::vector<Eigen::Vector2f> texture_coords);
 
   // Draws over `frame` (CV_8UC3) and returns the number of pixels drawn. If
   // `triangle_of_pixel` is given it becomes a CV_32S map of the triangle seen

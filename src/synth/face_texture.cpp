@@ -16,7 +16,8 @@ namespace {
 cv::Vec3f jitter(const cv::Vec3f& colour, float amount, cv::RNG& rng) {
   const float scale = 1.0f + amount * static_cast<float>(rng.uniform(-1.0, 1.0));
   cv::Vec3f out = colour * scale;
-  for (int k = 0; k < 3; ++k) out[k] = std::clamp(out[k] * (1.0f + 0.5f * amount * static_cast<float>(rng.uniform(-1.0, 1.0))), 0.0f, 255.0f);
+  for (int k = 0; k < 3; ++k)
+    out[k] = std::clamp(out[k] * (1.0f + 0.5f * amount * static_cast<float>(rng.uniform(-1.0, 1.0))), 0.0f, 255.0f);
   return out;
 }
 
@@ -33,7 +34,8 @@ std::vector<Vec3> vertex_normals(const CandideModel& model, const std::vector<st
 
 // Baked lighting: Lambert from above-front plus a little ambient occlusion for
 // the receding parts of the mask. Unowned texels take their neighbours' value.
-cv::Mat shading(const CandideModel& model, const TexelOwners& owners, const std::vector<std::array<int, 3>>& triangles) {
+cv::Mat shading(const CandideModel& model, const TexelOwners& owners,
+                const std::vector<std::array<int, 3>>& triangles) {
   const std::vector<Vec3> normals = vertex_normals(model, triangles);
   const Vec3 light = Vec3(-0.35f, 0.45f, 1.0f).normalized();
   cv::Mat shade(owners.triangle.size(), CV_32F, cv::Scalar(0)), owned(owners.triangle.size(), CV_32F, cv::Scalar(0));
@@ -86,9 +88,7 @@ cv::Mat procedural_face_texture(const CandideModel& model, const TextureSpace& s
   modulate(canvas, fractal_noise(size, space.texels(0.25f), 3, rng), 0.05f);
   FeatureCanvas features{canvas, model, space, owners, triangles, look, rng};
   cv::Mat cheeks = blank_mask(canvas);
-  for (float side : {1.0f, -1.0f})
-    cv::circle(cheeks, subpixel(features.at(side * 0.33f, -0.2f)), static_cast<int>(space.texels(0.12f)) << kPaintShift,
-               cv::Scalar(1), cv::FILLED, cv::LINE_AA, kPaintShift);
+  for (float side : {1.0f, -1.0f}) fill_circle(cheeks, features.at(side * 0.33f, -0.2f), space.texels(0.12f));
   blend(canvas, cheeks, cv::Vec3f(look.skin[0] * 0.85f, look.skin[1] * 0.85f, look.skin[2]), 0.5f, space.texels(0.08f));
 
   paint_hair(features);

@@ -32,6 +32,24 @@ void stroke(cv::Mat& mask, const std::vector<cv::Point2f>& line, float thickness
                 cv::LINE_AA, kPaintShift);
 }
 
+namespace {
+int subpixel_length(float px) { return static_cast<int>(std::lround(px * (1 << kPaintShift))); }
+}  // namespace
+
+void fill_circle(cv::Mat& mask, const cv::Point2f& centre, float radius, float value) {
+  cv::circle(mask, subpixel(centre), subpixel_length(radius), cv::Scalar(value), cv::FILLED, cv::LINE_AA, kPaintShift);
+}
+
+void fill_ellipse(cv::Mat& mask, const cv::Point2f& centre, const cv::Size2f& half_axes, float angle_deg, float value) {
+  cv::ellipse(mask, subpixel(centre), cv::Size(subpixel_length(half_axes.width), subpixel_length(half_axes.height)),
+              angle_deg, 0, 360, cv::Scalar(value), cv::FILLED, cv::LINE_AA, kPaintShift);
+}
+
+void circle_outline(cv::Mat& mask, const cv::Point2f& centre, float radius, float thickness, float value) {
+  cv::circle(mask, subpixel(centre), subpixel_length(radius), cv::Scalar(value),
+             std::max(1, static_cast<int>(std::lround(thickness))), cv::LINE_AA, kPaintShift);
+}
+
 void blend(cv::Mat& canvas, const cv::Mat& mask, const cv::Vec3f& colour, float opacity, float soften_px) {
   cv::Mat alpha = mask;
   if (soften_px > 0.0f) cv::GaussianBlur(mask, alpha, cv::Size(), soften_px);

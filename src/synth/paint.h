@@ -21,6 +21,13 @@ void fill_polygon(cv::Mat& mask, const std::vector<cv::Point2f>& polygon, float 
 void stroke(cv::Mat& mask, const std::vector<cv::Point2f>& line, float thickness, float value = 1.0f,
             bool closed = false);
 
+// Antialiased filled circle / ellipse (half-axes, rotated by angle_deg) and
+// circle outline into a CV_32F mask.
+void fill_circle(cv::Mat& mask, const cv::Point2f& centre, float radius, float value = 1.0f);
+void fill_ellipse(cv::Mat& mask, const cv::Point2f& centre, const cv::Size2f& half_axes, float angle_deg = 0.0f,
+                  float value = 1.0f);
+void circle_outline(cv::Mat& mask, const cv::Point2f& centre, float radius, float thickness, float value = 1.0f);
+
 // canvas ← canvas·(1 − α) + colour·α with α = opacity · mask, the mask first
 // blurred by a Gaussian of `soften_px` (0: hard edges).
 void blend(cv::Mat& canvas, const cv::Mat& mask, const cv::Vec3f& colour, float opacity, float soften_px = 0.0f);

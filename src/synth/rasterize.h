@@ -41,8 +41,8 @@ inline bool owns_edge(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 // grid, with l0 + l1 + l2 = 1 the barycentric weights of p0, p1, p2.
 // Degenerate (zero-area) and non-finite triangles cover nothing.
 template <typename Visit>
-void rasterize_triangle(const Eigen::Vector2f& p0, const Eigen::Vector2f& p1, const Eigen::Vector2f& p2,
-                        int width, int height, Visit&& visit) {
+void rasterize_triangle(const Eigen::Vector2f& p0, const Eigen::Vector2f& p1, const Eigen::Vector2f& p2, int width,
+                        int height, Visit&& visit) {
   Eigen::Vector2d a = p0.cast<double>(), b = p1.cast<double>(), c = p2.cast<double>();
   if (!a.allFinite() || !b.allFinite() || !c.allFinite()) return;
   double area = detail::edge_function(a, b, c.x(), c.y());
@@ -71,8 +71,10 @@ void rasterize_triangle(const Eigen::Vector2f& p0, const Eigen::Vector2f& p1, co
       if ((wa == 0.0 && !own_bc) || (wb == 0.0 && !own_ca) || (wc == 0.0 && !own_ab)) continue;
       const float la = static_cast<float>(wa * inverse_area), lb = static_cast<float>(wb * inverse_area),
                   lc = static_cast<float>(wc * inverse_area);
-      if (flipped) visit(x, y, la, lc, lb);
-      else visit(x, y, la, lb, lc);
+      if (flipped)
+        visit(x, y, la, lc, lb);
+      else
+        visit(x, y, la, lb, lc);
     }
   }
 }

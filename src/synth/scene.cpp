@@ -64,8 +64,7 @@ Scene::Scene(const CandideModel& model, std::span<const float> shape_units, cv::
   for (int y = 0; y < hair_.rows; ++y)
     for (int x = 0; x < hair_.cols; ++x) {
       const float shade = 1.0f + 0.25f * strands.at<float>(y, x);
-      for (int c = 0; c < 3; ++c)
-        hair_.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(hair[c] * shade);
+      for (int c = 0; c < 3; ++c) hair_.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(hair[c] * shade);
     }
 }
 
@@ -107,13 +106,16 @@ void Scene::draw_mouth_interior(const State& b, cv::Mat& frame) const {
   for (int v : kOuterLips) opening.push_back(model[v]);
   for (int v : kUpperInnerLip) inner.push_back(model[v]);
   for (int v : kLowerInnerLip) inner.push_back(model[v]);
-  for (int v : kUpperInnerLip) teeth.push_back(model[v] - Vec3(0.0f, 0.0f, 0.01f));
-  for (auto it = kUpperInnerLip.rbegin(); it != kUpperInnerLip.rend(); ++it)
-    teeth.push_back(model[*it] - Vec3(0.0f, 0.04f, 0.02f));
+  // Upper teeth hang from the upper lip, stopping short of the corners.
+  const std::vector<Vec3> gum{0.5f * (model[88] + model[81]), model[81], model[87], model[82],
+                              0.5f * (model[82] + model[89])};
+  for (const Vec3& p : gum) teeth.push_back(p - Vec3(0.0f, 0.0f, 0.01f));
+  for (auto it = gum.rbegin(); it != gum.rend(); ++it) teeth.push_back(*it - Vec3(0.0f, 0.04f, 0.02f));
   const std::vector<cv::Point> mouth = projected(opening, b, camera_), gap = projected(inner, b, camera_),
                                upper_teeth = projected(teeth, b, camera_);
   if (mouth.empty() || gap.empty() || upper_teeth.empty()) return;  // behind the camera
-  cv::Mat mouth_mask(frame.size(), CV_8U, cv::Scalar(0)), gap_mask = mouth_mask.clone(), teeth_mask = mouth_mask.clone();
+  cv::Mat mouth_mask(frame.size(), CV_8U, cv::Scalar(0)), gap_mask = mouth_mask.clone(),
+                                                          teeth_mask = mouth_mask.clone();
   const auto polygon = [](cv::Mat& mask, const std::vector<cv::Point>& points) {
     cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255), cv::LINE_8, 4);
   };

@@ -52,8 +52,8 @@ void SynthOptions::Check() const {
   // The face is about 1.6 times as tall as wide, and moves.
   const float largest = std::min(static_cast<float>(width), static_cast<float>(height) / 1.6f);
   if (!(face_px >= 24.0f && face_px <= largest))
-    throw std::invalid_argument("--face-px must be in [24, " + std::to_string(static_cast<int>(largest)) +
-                                "] for a " + std::to_string(width) + "x" + std::to_string(height) + " frame");
+    throw std::invalid_argument("--face-px must be in [24, " + std::to_string(static_cast<int>(largest)) + "] for a " +
+                                std::to_string(width) + "x" + std::to_string(height) + " frame");
   if (texture_photo.empty() != texture_init.empty())
     throw std::invalid_argument("--texture-photo and --texture-init go together");
   trajectory.Check();

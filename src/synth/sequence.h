@@ -21,22 +21,22 @@
 namespace face::synth {
 
 struct SynthOptions {
-  std::filesystem::path out_dir;            // created if missing; gets video.*, init.json, truth.csv
-  int width = 360, height = 288;            // frame size: the paper's video is 360×288
-  float face_px = 120.0f;                   // face width in pixels at the rest depth (100-140 like the paper's)
-  OutputCodec codec = OutputCodec::kH264;   // lossy like real video; kLossless for exact pixels
-  std::filesystem::path texture_photo;      // optional photo texture ...
-  std::filesystem::path texture_init;       // ... and its INIT.json with vertices_2d
-  bool overlay = false;                     // also write overlay.* with the true mesh drawn
-  TrajectoryOptions trajectory;             // motion, and the seed for everything
+  std::filesystem::path out_dir;           // created if missing; gets video.*, init.json, truth.csv
+  int width = 360, height = 288;           // frame size: the paper's video is 360×288
+  float face_px = 120.0f;                  // face width in pixels at the rest depth (100-140 like the paper's)
+  OutputCodec codec = OutputCodec::kH264;  // lossy like real video; kLossless for exact pixels
+  std::filesystem::path texture_photo;     // optional photo texture ...
+  std::filesystem::path texture_init;      // ... and its INIT.json with vertices_2d
+  bool overlay = false;                    // also write overlay.* with the true mesh drawn
+  TrajectoryOptions trajectory;            // motion, and the seed for everything
   DegradationOptions degradation;
 
   void Check() const;  // throws std::invalid_argument with a one-line reason
 };
 
 struct SynthFrame {
-  cv::Mat bgr;                                    // the degraded frame, before encoding
-  cv::Mat face_mask;                              // CV_8U, 255 where the face is drawn
+  cv::Mat bgr;                                     // the degraded frame, before encoding
+  cv::Mat face_mask;                               // CV_8U, 255 where the face is drawn
   std::vector<Eigen::Vector2f> vertices_in_image;  // the true mesh
   float occluded_fraction = 0.0f;                  // of the face's pixels, hidden by the occluder
 };

@@ -56,8 +56,11 @@ std::vector<State> make_trajectory(const TrajectoryOptions& options, const State
   };
   const std::vector<SmoothSignal> pose = signals(options.pose_min_period_s);
   const std::vector<SmoothSignal> expression = signals(options.expression_min_period_s);
-  const std::array<float, kPoseSize> pose_amplitude{options.max_pitch_deg, options.max_yaw_deg, options.max_roll_deg,
-                                                    options.max_shift * face_width, 0.5f * options.max_shift * face_width,
+  const std::array<float, kPoseSize> pose_amplitude{options.max_pitch_deg,
+                                                    options.max_yaw_deg,
+                                                    options.max_roll_deg,
+                                                    options.max_shift * face_width,
+                                                    0.5f * options.max_shift * face_width,
                                                     options.depth_change * rest[kTz]};
   // Blink start times: a Poisson process, none in the first half second.
   std::vector<double> blinks;

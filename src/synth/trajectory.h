@@ -13,16 +13,16 @@
 namespace face::synth {
 
 struct TrajectoryOptions {
-  int frames = 300;              // sequence length in frames
-  double fps = 25.0;             // frame rate: converts the periods below into frames
-  std::uint32_t seed = 1;        // same seed, same trajectory
-  float max_yaw_deg = 20.0f;     // bound on |ry|: the tracker's SFI_1 side panels cover about ±35°
-  float max_pitch_deg = 10.0f;   // bound on |rx|
-  float max_roll_deg = 10.0f;    // bound on |rz|
-  float max_shift = 0.2f;        // bound on |tx| as a fraction of the face width (|ty| half of it)
-  float depth_change = 0.15f;    // bound on |tz − tz_rest| as a fraction of tz_rest
-  float animation = 1.0f;        // scales every expression unit's range (0: a still face)
-  float blink_rate = 0.25f;      // blinks per second (0: none); people blink every 2-10 s
+  int frames = 300;                      // sequence length in frames
+  double fps = 25.0;                     // frame rate: converts the periods below into frames
+  std::uint32_t seed = 1;                // same seed, same trajectory
+  float max_yaw_deg = 20.0f;             // bound on |ry|: the tracker's SFI_1 side panels cover about ±35°
+  float max_pitch_deg = 10.0f;           // bound on |rx|
+  float max_roll_deg = 10.0f;            // bound on |rz|
+  float max_shift = 0.2f;                // bound on |tx| as a fraction of the face width (|ty| half of it)
+  float depth_change = 0.15f;            // bound on |tz − tz_rest| as a fraction of tz_rest
+  float animation = 1.0f;                // scales every expression unit's range (0: a still face)
+  float blink_rate = 0.25f;              // blinks per second (0: none); people blink every 2-10 s
   float pose_min_period_s = 3.0f;        // fastest head motion component: bounds per-frame change
   float expression_min_period_s = 1.5f;  // fastest expression component
 

@@ -47,8 +47,10 @@ VideoOutput::~VideoOutput() {
 }
 
 void VideoOutput::write(const cv::Mat& bgr) {
-  if (lossy_) lossy_->write(bgr);
-  else lossless_.write(bgr);
+  if (lossy_)
+    lossy_->write(bgr);
+  else
+    lossless_.write(bgr);
 }
 
 void VideoOutput::commit() {

@@ -1,6 +1,7 @@
 #include "track/tracker_options.h"
 
 #include "track/stages.h"
+#include "track/training_grid.h"
 
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,8 @@ void TrackerOptions::Check() const {
     fail("translation range must be in (0, 0.5] face widths");
   if (!(lost_residual > 0.0f)) fail("lost_residual must be positive");
   if (!(min_valid_fraction >= 0.0f && min_valid_fraction <= 1.0f)) fail("min_valid_fraction must be in [0, 1]");
+  if (train_invariance && invariance_states < 1 + 2 * static_cast<int>(std::size(kGridLevels)) * kPoseSize)
+    fail("invariance_states must cover the single-axis sweeps of the pose group");
   regression.Check();
 }
 

@@ -12,6 +12,11 @@ struct TrackerOptions {
   float alpha = 0.99f;    // reference update x_ref ← α·x_ref + (1−α)·x̂ (eq. 11)
   unsigned seed = 1;      // training-grid combinations
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
+  // Also train each stage on the other groups' states with a zero target, so
+  // that the pose model learns to ignore expressions and the expression models
+  // to ignore what the pose stage left over (the paper trains each group alone).
+  bool train_invariance = true;
+  int invariance_states = 120;  // states per other group (training time grows with their square)
   // How G is regularized: A1 has far more columns than rows, so the plain fit
   // interpolates the training set; damping its small singular directions is
   // what makes G generalize to frames it has not seen.

@@ -2,6 +2,7 @@
 
 #include "track/training_grid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -28,11 +29,14 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     }
     LinearStage stage{spec.sfi, {}, {}};
     std::vector<State> deltas;
-    for (ParamGroup group : spec.groups) {
+    for (ParamGroup group : {ParamGroup::kPose, ParamGroup::kLowerFace, ParamGroup::kUpperFace}) {
+      const bool own = std::find(spec.groups.begin(), spec.groups.end(), group) != spec.groups.end();
+      if (!own && !options.train_invariance) continue;
       const std::vector<int> params = group_params(group);
-      stage.params.insert(stage.params.end(), params.begin(), params.end());
-      const auto grid = training_perturbations(params, group_training_count(group), b0, geometry.face_width(),
-                                               options.perturbation, options.seed + static_cast<unsigned>(group));
+      if (own) stage.params.insert(stage.params.end(), params.begin(), params.end());
+      const int count = own ? group_training_count(group) : options.invariance_states;
+      const auto grid = training_perturbations(params, count, b0, geometry.face_width(), options.perturbation,
+                                               options.seed + static_cast<unsigned>(group));
       deltas.insert(deltas.end(), grid.begin(), grid.end());
     }
     const int m = static_cast<int>(deltas.size()), p = static_cast<int>(stage.params.size());

@@ -49,6 +49,12 @@ TEST(FitRegression, RecoversExactMapWhenTall) {
                 kFloatTolerance);
     }
   }
+  // The float path for tall data (row-block Gram) solves the same problem.
+  const Eigen::MatrixXf inputs_f = inputs.cast<float>();
+  const cca::RegressionModel from_float =
+      cca::fit_regression(inputs_f, outputs, Options(true, true));
+  EXPECT_TRUE(from_float.G.cast<double>().isApprox(
+      MinimumNorm(inputs_f.cast<double>(), outputs), kFloatTolerance));
 }
 
 // m < n: every ρ is 1, both forms of G are A1⁺·A2, and they interpolate.

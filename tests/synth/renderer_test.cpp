@@ -3,7 +3,6 @@
 // nose, and the piecewise-affine texture lookup.
 
 #include "../src/test_data.h"
-
 #include "geometry/pose.h"
 #include "model/face_geometry.h"
 #include "model/mesh_orientation.h"
@@ -143,7 +142,8 @@ TEST(FaceRenderer, NoseHidesTheFarCheekAtYaw30) {
         for (int x = box.x; x <= box.br().x && x < kWidth; ++x) {
           const cv::Point2f centre(static_cast<float>(x), static_cast<float>(y));
           if (cv::pointPolygonTest(polygon, centre, true) < 0.05) continue;
-          const Eigen::Vector3f ray((centre.x - camera.cx) / camera.focal_px, (centre.y - camera.cy) / camera.focal_px, 1.0f);
+          const Eigen::Vector3f ray((centre.x - camera.cx) / camera.focal_px, (centre.y - camera.cy) / camera.focal_px,
+                                    1.0f);
           const float z = n.dot(a) / n.dot(ray);  // where the ray meets the triangle's plane
           if (!on_nose_tip(t)) ++non_nose.at<int>(y, x);
           if (z < depth.at<float>(y, x)) depth.at<float>(y, x) = z, nearest.at<int>(y, x) = t;
@@ -209,7 +209,8 @@ TEST(FaceRenderer, TexelIsTheScreenBarycentricMixOfTheTriangleCorners) {
     const float fu = texel.x() - static_cast<float>(u0), fv = texel.y() - static_cast<float>(v0);
     for (int c = 0; c < 3; ++c) {
       const auto at = [&](int du, int dv) { return static_cast<float>(texture.at<cv::Vec3b>(v0 + dv, u0 + du)[c]); };
-      const float expected = (1 - fv) * ((1 - fu) * at(0, 0) + fu * at(1, 0)) + fv * ((1 - fu) * at(0, 1) + fu * at(1, 1));
+      const float expected =
+          (1 - fv) * ((1 - fu) * at(0, 0) + fu * at(1, 0)) + fv * ((1 - fu) * at(0, 1) + fu * at(1, 1));
       worst = std::max(worst, std::abs(static_cast<double>(frame.at<cv::Vec3b>(y, x)[c]) - expected));
     }
     ++checked;

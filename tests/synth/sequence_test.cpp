@@ -2,7 +2,6 @@
 // projection, occlusion bookkeeping, written files, photo textures.
 
 #include "../src/test_data.h"
-
 #include "geometry/pose.h"
 #include "io/init_json.h"
 #include "io/track_csv.h"
@@ -38,8 +37,9 @@ SynthOptions small_options(std::uint32_t seed) {
 
 class TempDir {
  public:
-  TempDir() : path_(std::filesystem::temp_directory_path() /
-                    ("cca_synth_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++))) {
+  TempDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("cca_synth_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++))) {
     std::filesystem::remove_all(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }

@@ -2,7 +2,6 @@
 // options fail with one line on standard error and leave nothing behind.
 
 #include "../src/test_data.h"
-
 #include "io/init_json.h"
 #include "io/track_csv.h"
 #include "io/video.h"
@@ -98,8 +97,9 @@ TEST_F(CcaSynthCli, TenFramesGiveParsableOutputs) {
   EXPECT_EQ(entries(out), 3);  // no temporaries left
 
   // The overlay mode draws that truth back on the video.
-  const ToolRun o = run("overlay '" + (out / "video.mp4").string() + "' '" + (out / "truth.csv").string() + "' '" +
-                    (dir_ / "overlay.avi").string() + "' --png-every 5 --png-dir '" + (dir_ / "png").string() + "'");
+  const ToolRun o =
+      run("overlay '" + (out / "video.mp4").string() + "' '" + (out / "truth.csv").string() + "' '" +
+          (dir_ / "overlay.avi").string() + "' --png-every 5 --png-dir '" + (dir_ / "png").string() + "'");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_TRUE(fs::is_regular_file(dir_ / "overlay.avi"));
   EXPECT_TRUE(fs::is_regular_file(dir_ / "png" / "frame_000005.png"));
@@ -107,9 +107,9 @@ TEST_F(CcaSynthCli, TenFramesGiveParsableOutputs) {
 
 TEST_F(CcaSynthCli, BadOptionsFailWithOneLineAndNoFiles) {
   const fs::path out = dir_ / "never";
-  for (const std::string& bad : {std::string("--frames -3"), std::string("--max-yaw 85"), std::string("--width 20"),
-                                 std::string("--codec vp9"), std::string("--frames abc"), std::string("--bogus 1"),
-                                 std::string("--texture-photo nothere.png")}) {
+  for (const std::string& bad :
+       {std::string("--frames -3"), std::string("--max-yaw 85"), std::string("--width 20"), std::string("--codec vp9"),
+        std::string("--frames abc"), std::string("--bogus 1"), std::string("--texture-photo nothere.png")}) {
     const ToolRun r = run(bad + " --out '" + out.string() + "'");
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
@@ -135,7 +135,7 @@ TEST_F(CcaSynthCli, LandmarksOnlyPhotoInitAsksForVertices) {
   }() << "]}";
   std::ofstream(dir_ / "photo.png") << "not really";
   const ToolRun r = run("--frames 3 --texture-photo '" + (dir_ / "photo.png").string() + "' --texture-init '" +
-                    (dir_ / "init.json").string() + "' --out '" + (dir_ / "out").string() + "'");
+                        (dir_ / "init.json").string() + "' --out '" + (dir_ / "out").string() + "'");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("need the landmark fit; give vertices_2d"), std::string::npos) << r.err;

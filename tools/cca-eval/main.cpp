@@ -12,12 +12,13 @@ int main(int argc, char** argv) {
                "fraction of the face width (mean, 95th percentile), lost frames, pose and animation-unit errors."};
   std::string track_path, truth_path;
   double lost = 0.1;
-  bool json = false;
+  bool json = false, per_frame = false;
   app.add_option("TRACK", track_path, "the track to judge (TRACK.csv)")->required()->check(CLI::ExistingFile);
   app.add_option("TRUTH", truth_path, "the ground truth (truth.csv)")->required()->check(CLI::ExistingFile);
   app.add_option("--lost", lost, "a frame is lost when its mean vertex error exceeds this fraction of the face width")
       ->capture_default_str();
   app.add_flag("--json", json, "print one JSON object instead of the table");
+  app.add_flag("--per-frame", per_frame, "with --json, also list every frame's error");
   CCA_TOOL_MAIN(app, argc, argv, "cca-eval", [&] {
     const face::TrackMetrics m = face::compare_tracks(face::read_track_csv(track_path), face::read_track_csv(truth_path), lost);
     if (json) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
       j["translation_error"] = m.translation_error;
       for (int k = 0; k < face::kAnimationSize; ++k)
         j["animation_error"][std::string(face::kTrackedUnits[k].csv_name)] = m.animation_error[k];
+      if (per_frame) j["per_frame_error"] = m.per_frame_error;
       std::cout << j.dump(1) << "\n";
       return 0;
     }

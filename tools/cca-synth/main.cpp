@@ -1,6 +1,7 @@
 // cca-synth: synthetic face sequences with exact ground truth, and mesh
 // overlays of any TRACK.csv on its video. Thin front end over src/synth.
 
+#include "common/progress.h"
 #include "common/tool_main.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
@@ -10,10 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -55,27 +54,15 @@ void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec) {
   app.add_flag("--overlay", o.overlay, "Also write overlay.mp4|.avi with the true mesh drawn");
 }
 
-// One line per update on a terminal, nothing in logs.
-face::synth::Progress progress_printer() {
-  if (!::isatty(STDERR_FILENO)) return {};
-  const auto start = std::chrono::steady_clock::now();
-  return [start](int done, int total) {
-    if (done % 10 != 0 && done != total) return;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\rcca-synth: frame %d/%d (%.0f fps)%s", done, total, seconds > 0 ? done / seconds : 0.0,
-                 done == total ? "\n" : "");
-  };
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Synthetic face sequences with exact ground truth (video, init.json, truth.csv),\n"
-               "and mesh overlays of any TRACK.csv on its video.\n"
-               "  cca-synth --out DIR [options]\n"
-               "  cca-synth overlay VIDEO TRACK.csv OUT [--png-every N --png-dir DIR]"};
+  CLI::App app{
+      "Synthetic face sequences with exact ground truth (video, init.json, truth.csv),\n"
+      "and mesh overlays of any TRACK.csv on its video.\n"
+      "  cca-synth --out DIR [options]\n"
+      "  cca-synth overlay VIDEO TRACK.csv OUT [--png-every N --png-dir DIR]"};
   // Usage errors as one line, like every other failure.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) { return "cca-synth: error: " + std::string(e.what()) + "\n"; });
   std::string model_path;
   app.add_option("--model", model_path, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed)");
   SynthOptions options;
@@ -104,7 +91,10 @@ int main(int argc, char** argv) {
     options.Check();
     const face::CandideModel model = face::load_wfm(face::locate_model(model_path));
     const auto start = std::chrono::steady_clock::now();
-    const auto video = face::synth::write_synthetic_sequence(model, options, progress_printer());
+    face::tools::Progress progress("cca-synth", options.trajectory.frames);
+    const auto video =
+        face::synth::write_synthetic_sequence(model, options, [&](int done, int) { progress.update(done); });
+    progress.finish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "cca-synth: wrote " << options.trajectory.frames << " frames (" << ms / options.trajectory.frames
               << " ms each) to " << video.string() << ", init.json, truth.csv\n";

@@ -47,6 +47,13 @@ int run(const Arguments& args) {
   const face::InitialFace init = face::resolve_init(spec, model, frame.size());
   const face::FaceGeometry geometry(model, init.shape_units);
 
+  // Outputs are opened before the training so that an unwritable path fails fast.
+  face::AtomicTextFile csv(args.out);
+  csv.stream() << face::track_csv_header(model.vertex_count()) << "\n";
+  std::unique_ptr<face::AtomicVideoWriter> overlay;
+  if (!args.overlay.empty())
+    overlay = std::make_unique<face::AtomicVideoWriter>(args.overlay, video.fps(), frame.size(), face::VideoCodec::kH264);
+
   face::TrackerOptions options = args.tracker;
   options.variant = args.variant;
   face::Tracker tracker(geometry, init.camera, init.state, face::to_grey(frame), options);
@@ -55,8 +62,6 @@ int run(const Arguments& args) {
   if (init.fit_rms_px > 0) std::cerr << ", initial fit rms " << init.fit_rms_px << " px";
   std::cerr << "\n";
 
-  face::AtomicTextFile csv(args.out);
-  csv.stream() << face::track_csv_header(model.vertex_count()) << "\n";
   face::TrackedFrame first;
   first.state = init.state;
   const face::TrackRow row0 = row_of(0, video.fps(), first, tracker);
@@ -64,9 +69,6 @@ int run(const Arguments& args) {
 
   const int total = args.max_frames > 0 ? args.max_frames : video.frame_count_hint();
   // The overlay: green mesh where the frame is tracked, red where it is lost.
-  std::unique_ptr<face::AtomicVideoWriter> overlay;
-  if (!args.overlay.empty())
-    overlay = std::make_unique<face::AtomicVideoWriter>(args.overlay, video.fps(), frame.size(), face::VideoCodec::kH264);
   auto draw = [&](cv::Mat& bgr, const face::TrackRow& row) {
     if (!overlay) return;
     face::synth::draw_mesh_overlay(bgr, row.vertices_in_image, model.triangles,
@@ -106,6 +108,8 @@ int main(int argc, char** argv) {
   app.add_option("--backend", args.backend, "cpu")->capture_default_str();
   app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
+  app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
+               "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });

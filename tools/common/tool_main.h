@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <string>
 #include <iostream>
 
 namespace face::tools {
@@ -21,12 +22,20 @@ int run_tool(const char* tool_name, Body&& body) {
   }
 }
 
+// CLI11 usage errors as one line, like every other failure.
+inline void one_line_failures(CLI::App& app, const char* tool_name) {
+  app.failure_message([tool_name](const CLI::App*, const CLI::Error& e) {
+    return std::string(tool_name) + ": error: " + e.what() + " (see --help)\n";
+  });
+}
+
 }  // namespace face::tools
 
-// Parses the command line with CLI11 (exit 0 for --help, 2 for usage errors),
-// then runs the body under run_tool.
+// Parses the command line with CLI11 (exit 0 for --help, non-zero for usage
+// errors), then runs the body under run_tool.
 #define CCA_TOOL_MAIN(app, argc, argv, tool_name, body)          \
   do {                                                            \
+    ::face::tools::one_line_failures((app), (tool_name));         \
     try {                                                         \
       (app).parse((argc), (argv));                                \
     } catch (const CLI::ParseError& e) {                          \
