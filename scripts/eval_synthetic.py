@@ -55,7 +55,7 @@ def main():
                      f"{rot[0]:.2f} {rot[1]:.2f} {rot[2]:.2f} | {au:.3f} |")
     table = "\n".join(lines)
     print(table)
-    os.makedirs(a.docs, exist_ok=True)
+    os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)
     with open(os.path.join(a.docs, "synthetic-eval-table.md"), "w") as f:
         f.write(f"Seeds {a.seeds}, {a.frames} frames each; errors averaged over the seeds (max: worst frame).\n\n{table}\n")
     try:
@@ -70,7 +70,7 @@ def main():
         ax.set_xlabel("frame"); ax.set_ylabel("mean vertex error / face width")
         ax.set_title(f"cca-synth seed {a.seeds[0]}: per-frame error")
         ax.legend(fontsize=7); fig.tight_layout()
-        fig.savefig(os.path.join(a.docs, "synthetic-eval.png"), dpi=110)
+        fig.savefig(os.path.join(a.docs, "figures", "synthetic-eval.png"), dpi=110)
     except ImportError:
         print("matplotlib missing: no plot", file=sys.stderr)
 
