@@ -5,7 +5,7 @@
 # tracked too. Outputs go to out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/tools
+bin=${CCA_BUILD_DIR:-build}/tools
 out=out/demo
 mkdir -p "$out"
 

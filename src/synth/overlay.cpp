@@ -46,4 +46,8 @@ void draw_mesh_overlay(cv::Mat& bgr, const std::vector<Eigen::Vector2f>& vertice
                    kShift);
 }
 
+void draw_tracked_mesh(cv::Mat& bgr, const TrackRow& row, const std::vector<std::array<int, 3>>& triangles) {
+  draw_mesh_overlay(bgr, row.vertices_in_image, triangles, row.success ? cv::Scalar(80, 255, 80) : cv::Scalar(60, 60, 255));
+}
+
 }  // namespace face::synth

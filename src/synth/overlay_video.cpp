@@ -45,12 +45,13 @@ int write_overlay_video(const CandideModel& model, const OverlayOptions& options
   AtomicVideoWriter writer(options.out, reader.fps(), reader.size(), codec);
   const auto triangles = outward_triangles(model);
   cv::Mat frame;
+  // Up to the track's last frame: a track of the first N frames gives an N-frame overlay.
+  const int last = row_of_frame.empty() ? -1 : row_of_frame.rbegin()->first;
   int f = 0;
-  for (; reader.read(frame); ++f) {
+  for (; f <= last && reader.read(frame); ++f) {
     if (frame.type() != CV_8UC3) cv::cvtColor(to_grey(frame), frame, cv::COLOR_GRAY2BGR);
     if (const auto it = row_of_frame.find(f); it != row_of_frame.end())
-      draw_mesh_overlay(frame, it->second->vertices_in_image, triangles,
-                        it->second->success ? cv::Scalar(80, 255, 80) : cv::Scalar(60, 60, 255));
+      draw_tracked_mesh(frame, *it->second, triangles);
     cv::putText(frame, std::to_string(f), cv::Point(4, 14), cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(255, 255, 255));
     writer.write(frame);
     if (options.png_every > 0 && f % options.png_every == 0) {

@@ -68,11 +68,9 @@ int run(const Arguments& args) {
   face::write_track_row(csv.stream(), row0);
 
   const int total = args.max_frames > 0 ? args.max_frames : video.frame_count_hint();
-  // The overlay: green mesh where the frame is tracked, red where it is lost.
   auto draw = [&](cv::Mat& bgr, const face::TrackRow& row) {
     if (!overlay) return;
-    face::synth::draw_mesh_overlay(bgr, row.vertices_in_image, model.triangles,
-                                   row.success ? cv::Scalar(60, 220, 60) : cv::Scalar(40, 40, 230));
+    face::synth::draw_tracked_mesh(bgr, row, model.triangles);
     overlay->write(bgr);
   };
   draw(frame, row0);
