@@ -32,7 +32,9 @@ class Checker {
     if (!value.is_number()) fail(key, "must be a number, got " + std::string(value.type_name()));
     const double v = value.get<double>();
     if (!std::isfinite(v)) fail(key, "must be a finite number");
-    return static_cast<float>(v);
+    const float f = static_cast<float>(v);
+    if (!std::isfinite(f)) fail(key, "is beyond float range");
+    return f;
   }
 
   const json& object(const json& value, const std::string& key) const {
@@ -69,7 +71,7 @@ InitSpec parse_init_json(const std::string& text, const std::string& source_name
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for e.g. 1e400
     throw std::runtime_error(source_name + ": not valid JSON (" + e.what() + ")");
   }
   const Checker check(source_name);

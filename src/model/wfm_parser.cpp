@@ -155,8 +155,14 @@ std::vector<DeformationUnit> read_units(Reader& in, int vertex_count, const std:
     for (int k = 0; k < moved; ++k) {
       const auto v = in.numbers<double>(4, "'vertex dx dy dz' for " + label);
       if (v[0] != std::floor(v[0])) in.fail(&in.last(), label + ": vertex index is not an integer");
-      unit.vertex.push_back(in.vertex_index(static_cast<long>(v[0]), vertex_count, in.last(), label));
-      unit.delta.emplace_back(static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3]));
+      // Range-check before the cast: a double beyond long's range is UB to convert.
+      if (!(v[0] >= 0 && v[0] < vertex_count))
+        in.fail(&in.last(), label + ": vertex index " + std::string(in.last().text.substr(0, in.last().text.find_first_of(" \t"))) +
+                                " is out of range (0.." + std::to_string(vertex_count - 1) + ")");
+      unit.vertex.push_back(static_cast<int>(v[0]));
+      const Vec3 delta(static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3]));
+      if (!delta.allFinite()) in.fail(&in.last(), label + ": displacement is beyond float range");
+      unit.delta.push_back(delta);
     }
   }
   return units;

@@ -74,6 +74,9 @@ TEST(WfmParser, MalformedFilesNameTheLine) {
   expect_error(with_line(text, 156, "0 11 113"), ":156: triangle 0: vertex index 113 is out of range");
   expect_error(with_line(text, 39, "999999999"), ":39: number of vertices 999999999 is out of range");
   expect_error(with_line(text, 39, "-3"), ":39: number of vertices -3 is out of range");
+  // Found by fuzzing: an index beyond long's range, and a delta beyond float's.
+  expect_error(with_line(text, 346, "2.9e109 0 0 0"), ":346: animation unit 0: vertex index 2.9e109 is out of range");
+  expect_error(with_line(text, 346, "7 0 1e300 0"), ":346: animation unit 0: displacement is beyond float range");
   expect_error(text.substr(0, text.find("# END OF FILE")), "missing section '# END OF FILE'");
   expect_error(text.substr(0, text.find("# SHAPE UNITS LIST")), "missing section '# SHAPE UNITS LIST'");
   expect_error("", "missing section '# VERTEX LIST'");
