@@ -1,1 +1,17 @@
-# shaders: filled in below.
+# shaders: the face tracker's GLSL compute shaders, compiled at build time into
+# headers in the build tree (vkc_add_shader_header) and wrapped in the
+# face_shaders library, which exposes them as SPIR-V spans (face_shaders.h)
+# with their shared interface (face_interface.h, read by GLSL and C++).
+add_library(face_shaders STATIC face_shaders.cpp)
+target_include_directories(face_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(face_shaders PRIVATE cca_warnings)
+
+set(FACE_SHADER_INCLUDES
+  ${CMAKE_CURRENT_SOURCE_DIR}/face_interface.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/sfi_sample.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/block_sum.glsl)
+foreach(kernel solve stats reduce update_reference warp)
+  vkc_add_shader_header(face_shaders ${kernel}_spv.h ${kernel}_spv ${kernel}.comp
+                        INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+                        DEPENDS ${FACE_SHADER_INCLUDES})
+endforeach()

@@ -33,3 +33,4 @@ target_compile_definitions(facetrack PRIVATE
   CCA_INSTALL_DATADIR="${CMAKE_INSTALL_PREFIX}/share/cca-tracker")
 
 add_subdirectory(synth)
+add_subdirectory(backend/vulkan)

@@ -1,4 +1,6 @@
-// cca-track VIDEO --init INIT.json --out TRACK.csv: the paper's tracker on a video.
+// cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
+// tracker on one or more videos, advanced together on one backend.
+#include "backend_choice.h"
 #include "common/progress.h"
 #include "common/tool_main.h"
 #include "io/atomic_file.h"
@@ -9,7 +11,7 @@
 #include "model/wfm_parser.h"
 #include "synth/overlay.h"
 #include "track/init_fit.h"
-#include "track/tracker.h"
+#include "track/multi_tracker.h"
 
 #include <iostream>
 #include <memory>
@@ -17,77 +19,119 @@
 namespace {
 
 struct Arguments {
-  std::string video, init, out, overlay, model, backend = "cpu";
-  int variant = 3;
+  std::vector<std::string> videos, inits, outs, overlays;
+  std::string model, backend = "auto", device;
   int max_frames = 0;  // 0 = the whole video
   face::TrackerOptions tracker;
 };
 
-face::TrackRow row_of(int frame, double fps, const face::TrackedFrame& t, const face::Tracker& tracker) {
+// One video being tracked: its reader, outputs and latest frame.
+struct Stream {
+  std::string name;
+  std::unique_ptr<face::VideoReader> video;
+  std::unique_ptr<face::AtomicTextFile> csv;
+  std::unique_ptr<face::AtomicVideoWriter> overlay;
+  cv::Mat frame, grey;
+  bool ended = false;
+  int frames = 0;
+};
+
+face::TrackRow row_of(int frame, double fps, const face::TrackedFrame& t, const face::MultiTracker& tracker, int s) {
   face::TrackRow row;
   row.frame = frame;
   row.timestamp = frame / fps;
   row.success = t.success;
   row.confidence = t.confidence;
   row.state = t.state;
-  tracker.geometry().vertices_in_image(t.state, tracker.camera(), row.vertices_in_image);
+  tracker.geometry(s).vertices_in_image(t.state, tracker.camera(s), row.vertices_in_image);
   return row;
 }
 
+void check_counts(const Arguments& args) {
+  const size_t n = args.videos.size();
+  if (args.inits.size() != n && args.inits.size() != 1)
+    throw std::runtime_error("give one --init for every video (" + std::to_string(n) + ") or one for all");
+  if (args.outs.size() != n) throw std::runtime_error("give one --out for every video (" + std::to_string(n) + ")");
+  if (!args.overlays.empty() && args.overlays.size() != n)
+    throw std::runtime_error("give one --overlay for every video, or none");
+  for (const auto& init : args.inits)
+    if (init == "auto")
+      throw std::runtime_error("--init auto needs the face detector, which this build does not have; give an INIT.json");
+}
+
 int run(const Arguments& args) {
-  if (args.backend != "cpu")
-    throw std::runtime_error("backend '" + args.backend + "' is not available in this build (use --backend cpu)");
-  if (args.init == "auto")
-    throw std::runtime_error("--init auto needs the face detector, which this build does not have; give an INIT.json");
+  check_counts(args);
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
-  const face::InitSpec spec = face::read_init_json(args.init);
-  face::VideoReader video(args.video);
-  cv::Mat frame;
-  if (!video.read(frame)) throw std::runtime_error("video '" + args.video + "' has no frame");
-  const face::InitialFace init = face::resolve_init(spec, model, frame.size());
-  const face::FaceGeometry geometry(model, init.shape_units);
+  const auto layouts = face::SfiLayouts::build(model);
+  std::vector<Stream> streams(args.videos.size());
+  std::vector<face::InitialFace> inits;
+  for (size_t s = 0; s < streams.size(); ++s) {
+    Stream& st = streams[s];
+    st.name = args.videos[s];
+    const face::InitSpec spec = face::read_init_json(args.inits.size() == 1 ? args.inits[0] : args.inits[s]);
+    st.video = std::make_unique<face::VideoReader>(args.videos[s]);
+    if (!st.video->read(st.frame)) throw std::runtime_error("video '" + st.name + "' has no frame");
+    inits.push_back(face::resolve_init(spec, model, st.frame.size()));
+    // Outputs are opened before training so that an unwritable path fails fast.
+    st.csv = std::make_unique<face::AtomicTextFile>(args.outs[s]);
+    st.csv->stream() << face::track_csv_header(model.vertex_count()) << "\n";
+    if (!args.overlays.empty())
+      st.overlay = std::make_unique<face::AtomicVideoWriter>(args.overlays[s], st.video->fps(), st.frame.size(),
+                                                             face::VideoCodec::kH264);
+  }
 
-  // Outputs are opened before the training so that an unwritable path fails fast.
-  face::AtomicTextFile csv(args.out);
-  csv.stream() << face::track_csv_header(model.vertex_count()) << "\n";
-  std::unique_ptr<face::AtomicVideoWriter> overlay;
-  if (!args.overlay.empty())
-    overlay = std::make_unique<face::AtomicVideoWriter>(args.overlay, video.fps(), frame.size(), face::VideoCodec::kH264);
-
-  face::TrackerOptions options = args.tracker;
-  options.variant = args.variant;
-  face::Tracker tracker(geometry, init.camera, init.state, face::to_grey(frame), options);
-  std::cerr << "cca-track: backend cpu, variant " << options.variant << ", trained in "
-            << static_cast<int>(tracker.training_seconds() * 1000) << " ms";
-  if (init.fit_rms_px > 0) std::cerr << ", initial fit rms " << init.fit_rms_px << " px";
+  face::MultiTracker tracker(args.tracker, face::tools::choose_backend(args.backend, args.device, layouts), layouts);
+  for (size_t s = 0; s < streams.size(); ++s) {
+    const face::FaceGeometry geometry(model, inits[s].shape_units);
+    tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
+  }
+  std::cerr << "cca-track: backend " << tracker.backend().name() << ", variant " << args.tracker.variant << ", "
+            << streams.size() << (streams.size() == 1 ? " stream" : " streams") << ", trained in "
+            << static_cast<int>(tracker.training_seconds(0) * 1000) << " ms";
+  if (streams.size() == 1 && inits[0].fit_rms_px > 0) std::cerr << ", initial fit rms " << inits[0].fit_rms_px << " px";
   std::cerr << "\n";
 
-  face::TrackedFrame first;
-  first.state = init.state;
-  const face::TrackRow row0 = row_of(0, video.fps(), first, tracker);
-  face::write_track_row(csv.stream(), row0);
-
-  const int total = args.max_frames > 0 ? args.max_frames : video.frame_count_hint();
-  auto draw = [&](cv::Mat& bgr, const face::TrackRow& row) {
-    if (!overlay) return;
-    face::synth::draw_tracked_mesh(bgr, row, model.triangles);
-    overlay->write(bgr);
+  auto emit = [&](size_t s, const face::TrackedFrame& t) {
+    Stream& st = streams[s];
+    const face::TrackRow row = row_of(st.frames, st.video->fps(), t, tracker, static_cast<int>(s));
+    face::write_track_row(st.csv->stream(), row);
+    if (st.overlay) {
+      face::synth::draw_tracked_mesh(st.frame, row, model.triangles);
+      st.overlay->write(st.frame);
+    }
+    ++st.frames;
   };
-  draw(frame, row0);
+  for (size_t s = 0; s < streams.size(); ++s) {
+    face::TrackedFrame first;
+    first.state = tracker.state(static_cast<int>(s));
+    emit(s, first);
+  }
 
+  const int total = args.max_frames > 0 ? args.max_frames : streams[0].video->frame_count_hint();
   face::tools::Progress progress("cca-track", total);
-  int index = 1;
-  while ((args.max_frames == 0 || index < args.max_frames) && video.read(frame)) {
-    const face::TrackedFrame t = tracker.track(face::to_grey(frame));
-    const face::TrackRow row = row_of(index, video.fps(), t, tracker);
-    face::write_track_row(csv.stream(), row);
-    draw(frame, row);
-    progress.update(++index);
+  std::vector<cv::Mat> greys(streams.size());
+  for (int index = 1; args.max_frames == 0 || index < args.max_frames; ++index) {
+    bool any = false;
+    for (size_t s = 0; s < streams.size(); ++s) {
+      Stream& st = streams[s];
+      // A stream that has ended keeps its last frame so the others go on; its rows stop.
+      if (!st.ended && !st.video->read(st.frame)) st.ended = true;
+      if (!st.ended) st.grey = face::to_grey(st.frame);
+      greys[s] = st.grey.empty() ? face::to_grey(st.frame) : st.grey;
+      any = any || !st.ended;
+    }
+    if (!any) break;
+    const std::vector<face::TrackedFrame> results = tracker.track(greys);
+    for (size_t s = 0; s < streams.size(); ++s)
+      if (!streams[s].ended) emit(s, results[s]);
+    progress.update(index + 1);
   }
   progress.finish();
-  if (overlay) overlay->commit();
-  csv.commit();
-  std::cerr << "cca-track: " << index << " frames written to " << args.out << "\n";
+  for (Stream& st : streams) {
+    if (st.overlay) st.overlay->commit();
+    st.csv->commit();
+    std::cerr << "cca-track: " << st.frames << " frames of " << st.name << " written\n";
+  }
   return 0;
 }
 
@@ -95,20 +139,25 @@ int run(const Arguments& args) {
 
 int main(int argc, char** argv) {
   Arguments args;
-  CLI::App app{"Tracks 3-D head pose and 9 facial animation units through a video with the linear CCA tracker of "
-               "Ybanez Zepeda, Davoine and Charbit, trained on the first frame. Formats: see CONTRACT.md."};
-  app.add_option("VIDEO", args.video, "the video to track")->required();
-  app.add_option("--init", args.init, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points)")->required();
-  app.add_option("--out", args.out, "TRACK.csv to write (written whole or not at all)")->required();
-  app.add_option("--overlay", args.overlay, "also write the video with the mesh drawn on it");
-  app.add_option("--variant", args.variant, "1, 2 or 3 stabilized face images (paper section 4)")->capture_default_str()
-      ->check(CLI::IsMember({1, 2, 3}));
-  app.add_option("--backend", args.backend, "cpu")->capture_default_str();
+  CLI::App app{"Tracks 3-D head pose and 9 facial animation units through videos with the linear CCA tracker of "
+               "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several videos are "
+               "tracked together (one --init, or one per video; one --out per video). Formats: see CONTRACT.md."};
+  app.add_option("VIDEO", args.videos, "the video(s) to track")->required();
+  app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points)")
+      ->required();
+  app.add_option("--out", args.outs, "TRACK.csv to write per video (written whole or not at all)")->required();
+  app.add_option("--overlay", args.overlays, "also write each video with the mesh drawn on it");
+  app.add_option("--variant", args.tracker.variant, "1, 2 or 3 stabilized face images (paper section 4)")
+      ->capture_default_str()->check(CLI::IsMember({1, 2, 3}));
+  app.add_option("--backend", args.backend, "cpu, vulkan, or auto (Vulkan when a device is present)")
+      ->capture_default_str();
+  app.add_option("--device", args.device, "Vulkan device index or name substring (default: $CCA_VK_DEVICE, then "
+                                          "discrete > integrated > CPU)");
   app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
+  app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
-  app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });
 }

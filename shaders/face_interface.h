@@ -1,0 +1,150 @@
+// The one source of truth for the face shaders' interface, read by GLSL
+// (through glslang's -I) and by C++ (src/backend/vulkan/): descriptor
+// bindings, specialization-constant ids, the push-constant block and the
+// record layouts, with static_asserts on the C++ mirror.
+//
+// Every shader uses the same descriptor set layout (set 0), so one
+// descriptor set per tracker stage serves all of them. Everything read per
+// pixel is a uniform texel buffer (texelFetch): llvmpipe turns each into one
+// call that gathers the 8 lanes' texels, where a storage-buffer load is a
+// per-lane loop with branches. Storage buffers are only written: once per
+// workgroup (sums), or per pixel in the test pass.
+//
+// Conventions shared with the CPU warp (src/sfi/warp.h): SFI pixel (col, row)
+// maps to image (u, v) = A · (col, row, 1) through its patch's affine map,
+// pixel centres at integer image coordinates, grey levels scaled by 1/255
+// after bilinear interpolation in 0..255 units.
+#ifndef CCA_SHADERS_FACE_INTERFACE_H
+#define CCA_SHADERS_FACE_INTERFACE_H
+
+// ---- Bindings (set 0) ----
+// The stage's model rows, per stream and SFI pixel (in SFI-vector order):
+// MODEL_TEXELS RGBA32F texels holding G's row in slots 0..p−1, zeros, and
+// x_ref in the last slot (.w of the last texel), so that G and x_ref come in
+// the same fetches.
+#define FACE_BINDING_MODEL 0
+// The same memory, writable one float at a time (the reference update). R32F storage texel buffer.
+#define FACE_BINDING_MODEL_RW 1
+// Per call slot and patch, two texels: (a00 a01 a02 visible) (a10 a11 a12 0),
+// the table of src/sfi/patch_maps.h; slot s, patch p at texel 2·(s·PATCH_COUNT + p). RGBA32F.
+#define FACE_BINDING_PATCH_MAPS 2
+// Every stream's frame, rows packed (stride = width), in the FACE_FRAMES_*
+// layout of FACE_SPEC_FRAME_LAYOUT. UNORM texels: the shaders round v·255
+// back to the exact 0..255 integers and interpolate those, as the CPU does.
+#define FACE_BINDING_FRAMES 3
+// The same frames as 32-bit words (the quads layout). R32_UINT.
+#define FACE_BINDING_FRAME_WORDS 4
+// Per call slot: FaceSlot as one RGBA32UI texel.
+#define FACE_BINDING_SLOTS 5
+// Per SFI pixel, in SFI-vector order: its column, row and patch in one word
+// (face_pixel()), R32UI. Shared by all streams, so it stays in cache and the
+// chain pixel → patch map → frame starts without waiting for memory (with
+// the word in each stream's model rows instead, solve.comp ran 1.6-1.9× slower).
+#define FACE_BINDING_PIXELS 6
+// Per stream of this stage: the bias output_mean − input_mean·G, OUT_VEC4 texels. RGBA32F.
+#define FACE_BINDING_BIAS 7
+// Partial sums, OUT_VEC4 vec4 per (slot, block): storage buffer of vec4.
+#define FACE_BINDING_PARTIALS 8
+// Results, OUT_VEC4 vec4 per slot: Δb (with the bias) or the residual
+// statistics, written by reduce.comp or, with SINGLE_BLOCK, by the pass itself. Storage buffer of vec4.
+#define FACE_BINDING_DELTAS 9
+// Test pass output: per (slot, pixel) vec4 (sample, residual, valid, 0). Storage buffer of vec4.
+#define FACE_BINDING_WARP_OUT 10
+#define FACE_BINDING_COUNT 11
+
+// ---- Specialization constants ----
+#define FACE_SPEC_WORKGROUP_SIZE 0  // local_size_x; a power of two
+#define FACE_SPEC_PIXEL_COUNT 1     // pixels of the SFI
+#define FACE_SPEC_PATCH_COUNT 2     // patches of the SFI
+#define FACE_SPEC_PARAM_COUNT 3     // parameters of the stage: sets MODEL_TEXELS
+#define FACE_SPEC_OUT_VEC4 4        // vec4 results per slot: ceil(p / 4) for Δb, 1 for statistics
+#define FACE_SPEC_FRAME_LAYOUT 5    // FACE_FRAMES_*: how FACE_BINDING_FRAMES holds the frames
+#define FACE_SPEC_ADD_BIAS 6        // bool: add FACE_BINDING_BIAS to the sums (Δb) or not (statistics)
+#define FACE_SPEC_SINGLE_BLOCK 7    // bool: one workgroup per slot writes its result itself, no reduce pass
+
+// Frame layouts (the bilinear sample needs p[j], p[j+1], p[j+w], p[j+w+1]):
+// bytes: R8_UNORM, the frame as it is; 4 fetches per sample.
+#define FACE_FRAMES_BYTES 0u
+// pairs: R8G8_UNORM over the frame stored twice, the second copy pair_shift
+// (odd) bytes on, so that (p[j], p[j+1]) is one texel for any j; 2 fetches.
+#define FACE_FRAMES_PAIRS 1u
+// quads: R32_UINT, texel j = p[j] | p[j+1] << 8 | p[j+w] << 16 | p[j+w+1] << 24,
+// built by the host (4 bytes per pixel); 1 fetch.
+#define FACE_FRAMES_QUADS 2u
+
+// 1/255 as the C++ float constant of src/sfi/warp.cpp, bit for bit.
+#define FACE_GREY_SCALE_BITS 0x3B808081u
+
+// A pixel's column, row and patch in one 32-bit word.
+#define FACE_PIXEL_COL_BITS 8u
+#define FACE_PIXEL_ROW_BITS 8u
+
+#ifdef __cplusplus
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+
+namespace face::shaders {
+
+// RGBA32F texels per pixel in the model rows of a stage with `params` parameters (G's row and x_ref).
+constexpr std::uint32_t model_texels(std::uint32_t params) { return (params + 1u + 3u) / 4u; }
+static_assert(model_texels(3) == 1 && model_texels(4) == 2 && model_texels(6) == 2 && model_texels(15) == 4);
+
+// The word of FACE_BINDING_PIXELS: col | row << 8 | patch << 16.
+constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t patch) {
+  return col | row << FACE_PIXEL_COL_BITS | patch << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS);
+}
+
+// Per-dispatch values.
+struct FacePush {
+  std::uint32_t slot_count;  // streams in this call; gl_WorkGroupID.y < slot_count
+  std::uint32_t blocks;      // workgroups per slot along x, each over a contiguous pixel range
+  float alpha;               // reference update x_ref ← α·x_ref + (1−α)·x (eq. 11)
+  std::uint32_t reserved;
+};
+static_assert(sizeof(FacePush) == 16);
+static_assert(offsetof(FacePush, slot_count) == 0 && offsetof(FacePush, blocks) == 4 &&
+              offsetof(FacePush, alpha) == 8 && offsetof(FacePush, reserved) == 12);
+
+// One call slot: where its stream's frame is and which stream it is.
+//   frame_base: where the frame starts in FACE_BINDING_FRAMES: its first
+//     byte (bytes, pairs; even) or texel (quads).
+//   size: width | height << 16.
+//   pair_shift: pairs only: bytes from the first copy to the second (odd).
+//   stream: index of the stream's model rows and bias.
+struct FaceSlot {
+  std::uint32_t frame_base;
+  std::uint32_t size;
+  std::uint32_t pair_shift;
+  std::uint32_t stream;
+};
+static_assert(sizeof(FaceSlot) == 16);
+static_assert(offsetof(FaceSlot, frame_base) == 0 && offsetof(FaceSlot, size) == 4 &&
+              offsetof(FaceSlot, pair_shift) == 8 && offsetof(FaceSlot, stream) == 12);
+
+// The statistics record: (valid, Σ(x−x_ref)², Σx_ref, Σx_ref²).
+inline constexpr int kStatsFloats = 4;
+
+static_assert(std::bit_cast<std::uint32_t>(1.0f / 255.0f) == FACE_GREY_SCALE_BITS);
+
+}  // namespace face::shaders
+#else
+layout(push_constant) uniform FacePush {
+  uint slot_count;
+  uint blocks;
+  float alpha;
+  uint reserved;
+} pc;
+
+layout(local_size_x_id = FACE_SPEC_WORKGROUP_SIZE) in;
+layout(constant_id = FACE_SPEC_PIXEL_COUNT) const uint PIXEL_COUNT = 1;
+layout(constant_id = FACE_SPEC_PATCH_COUNT) const uint PATCH_COUNT = 1;
+layout(constant_id = FACE_SPEC_PARAM_COUNT) const uint PARAM_COUNT = 1;
+layout(constant_id = FACE_SPEC_OUT_VEC4) const uint OUT_VEC4 = 1;
+layout(constant_id = FACE_SPEC_FRAME_LAYOUT) const uint FRAME_LAYOUT = FACE_FRAMES_BYTES;
+layout(constant_id = FACE_SPEC_ADD_BIAS) const bool ADD_BIAS = false;
+layout(constant_id = FACE_SPEC_SINGLE_BLOCK) const bool SINGLE_BLOCK = false;
+const uint MODEL_TEXELS = (PARAM_COUNT + 4u) / 4u;
+#endif
+
+#endif

@@ -1,0 +1,141 @@
+#include "backend/vulkan/frame_store.h"
+
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#include <stdexcept>
+#include <string>
+
+namespace face::vulkan {
+namespace {
+
+std::uint64_t frame_bytes(int width, int height) { return static_cast<std::uint64_t>(width) * height; }
+
+// Bytes between the two copies of a frame: odd, and past the first copy.
+std::uint32_t pair_shift_for(std::uint64_t bytes) { return static_cast<std::uint32_t>((bytes + 1u) / 2u * 2u + 1u); }
+
+void copy_rows(const cv::Mat& grey, std::byte* out) {
+  const auto row_bytes = static_cast<std::size_t>(grey.cols);
+  if (grey.isContinuous()) {
+    std::memcpy(out, grey.data, row_bytes * grey.rows);
+    return;
+  }
+  for (int r = 0; r < grey.rows; ++r) std::memcpy(out + row_bytes * r, grey.ptr(r), row_bytes);
+}
+
+// One row of quads: q[x] = a[x] | a[x+1] << 8 | b[x] << 16 | b[x+1] << 24 for x < n,
+// where a and b are rows y and y+1 of n + 1 pixels.
+void quad_row(const std::uint8_t* a, const std::uint8_t* b, std::uint32_t* q, int n) {
+  int x = 0;
+#if defined(__SSE2__)
+  for (; x + 16 <= n; x += 16) {  // reads a[x .. x+16], b[x .. x+16]: inside the rows
+    const __m128i a0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + x));
+    const __m128i a1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + x + 1));
+    const __m128i b0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + x));
+    const __m128i b1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + x + 1));
+    const __m128i top_lo = _mm_unpacklo_epi8(a0, a1), top_hi = _mm_unpackhi_epi8(a0, a1);
+    const __m128i bottom_lo = _mm_unpacklo_epi8(b0, b1), bottom_hi = _mm_unpackhi_epi8(b0, b1);
+    auto* out = reinterpret_cast<__m128i*>(q + x);
+    _mm_storeu_si128(out + 0, _mm_unpacklo_epi16(top_lo, bottom_lo));
+    _mm_storeu_si128(out + 1, _mm_unpackhi_epi16(top_lo, bottom_lo));
+    _mm_storeu_si128(out + 2, _mm_unpacklo_epi16(top_hi, bottom_hi));
+    _mm_storeu_si128(out + 3, _mm_unpackhi_epi16(top_hi, bottom_hi));
+  }
+#endif
+  for (; x < n; ++x)
+    q[x] = std::uint32_t(a[x]) | std::uint32_t(a[x + 1]) << 8 | std::uint32_t(b[x]) << 16 |
+           std::uint32_t(b[x + 1]) << 24;
+}
+
+// quad[y·w + x] for x < w−1, y < h−1: all a bilinear sample with base
+// (x, y) needs. The last row and column are never a base (the warp clamps
+// it to w−2, h−2) and stay unwritten.
+void build_quads(const cv::Mat& grey, std::byte* out) {
+  const int w = grey.cols;
+  for (int y = 0; y + 1 < grey.rows; ++y)
+    quad_row(grey.ptr<std::uint8_t>(y), grey.ptr<std::uint8_t>(y + 1),
+             reinterpret_cast<std::uint32_t*>(out) + static_cast<std::size_t>(y) * w, w - 1);
+}
+
+}  // namespace
+
+FrameStore::FrameStore(FrameLayout layout)
+    : layout_(layout), buffer_(vkc::kUniformTexelBuffer, vkc::MemoryKind::kHostVisible, "face frames") {
+  if (layout == FrameLayout::kAuto) throw std::invalid_argument("the frame store needs a chosen layout");
+}
+
+VkFormat FrameStore::texel_format() const {
+  switch (layout_) {
+    case FrameLayout::kPairs: return VK_FORMAT_R8G8_UNORM;
+    case FrameLayout::kQuads: return VK_FORMAT_R8G8B8A8_UNORM;  // read through FACE_BINDING_FRAME_WORDS
+    default: return VK_FORMAT_R8_UNORM;
+  }
+}
+
+void FrameStore::add_stream() { frames_.emplace_back(); }
+
+void FrameStore::set(int stream, const cv::Mat& grey) {
+  if (grey.type() != CV_8UC1) throw std::invalid_argument("the tracker needs 8-bit grey frames");
+  if (grey.cols < 2 || grey.rows < 2 || grey.cols > 0xFFFF || grey.rows > 0xFFFF)
+    throw std::invalid_argument("frame of " + std::to_string(grey.cols) + "×" + std::to_string(grey.rows) +
+                                " pixels: the Vulkan backend needs 2 to 65535 pixels on each side");
+  Frame& frame = frames_.at(stream);
+  if (grey.cols != frame.width || grey.rows != frame.height) relayout_ = true;
+  frame.grey = grey;
+  frame.dirty = true;
+}
+
+std::uint64_t FrameStore::region_bytes(int width, int height) const {
+  const std::uint64_t bytes = frame_bytes(width, height);
+  switch (layout_) {
+    case FrameLayout::kPairs: return bytes == 0 ? 0 : pair_shift_for(bytes) + bytes;
+    case FrameLayout::kQuads: return 4 * bytes;
+    default: return bytes;
+  }
+}
+
+void FrameStore::copy_in(Frame& frame) const {
+  std::byte* base = buffer_.buffer().bytes().data() + frame.offset;
+  if (layout_ == FrameLayout::kQuads) {
+    build_quads(frame.grey, base);
+  } else {
+    copy_rows(frame.grey, base);
+    if (layout_ == FrameLayout::kPairs) copy_rows(frame.grey, base + frame.pair_shift);
+  }
+  frame.dirty = false;
+}
+
+void FrameStore::flush(VulkanContext& context) {
+  if (relayout_) {
+    std::uint64_t end = 0;
+    for (Frame& f : frames_) {
+      f.width = f.grey.cols;
+      f.height = f.grey.rows;
+      f.offset = end;
+      f.pair_shift = layout_ == FrameLayout::kPairs ? pair_shift_for(frame_bytes(f.width, f.height)) : 0u;
+      end += (region_bytes(f.width, f.height) + 3u) / 4u * 4u;  // pairs need even bases
+      f.dirty = !f.grey.empty();
+    }
+    if (end > 0xFFFFFFFFull) throw std::length_error("the streams' frames need more than 4 GiB");
+    buffer_.reserve(context, std::max<std::uint64_t>(end, 4), false);
+    relayout_ = false;
+  }
+  for (Frame& f : frames_)
+    if (f.dirty) copy_in(f);
+}
+
+std::uint64_t FrameStore::bytes(int stream) const {
+  const Frame& f = frames_.at(stream);
+  return region_bytes(f.grey.cols, f.grey.rows);
+}
+
+shaders::FaceSlot FrameStore::slot(int stream) const {
+  const Frame& f = frames_.at(stream);
+  if (f.grey.empty() || relayout_)
+    throw std::logic_error("stream " + std::to_string(stream) + " has no frame on the device (set_frame, then flush)");
+  const auto base = static_cast<std::uint32_t>(layout_ == FrameLayout::kQuads ? f.offset / 4 : f.offset);
+  return {base, static_cast<std::uint32_t>(f.width) | static_cast<std::uint32_t>(f.height) << 16, f.pair_shift, 0u};
+}
+
+}  // namespace face::vulkan

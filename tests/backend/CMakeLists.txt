@@ -1,0 +1,17 @@
+# tests/backend: the Vulkan backend against the CPU reference on lavapipe,
+# validation layers on (any message fails a test).
+if(NOT TARGET vkc_test_support)
+  # The vk tests' fixture (MessageLog, env_flag) when tests/vk is not built.
+  add_library(vkc_test_support STATIC ${PROJECT_SOURCE_DIR}/tests/vk/vk_test_fixture.cpp)
+  target_link_libraries(vkc_test_support PUBLIC vkc GTest::gtest PRIVATE cca_warnings)
+  target_include_directories(vkc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/vk)
+endif()
+
+add_library(backend_test_support STATIC backend_test_fixture.cpp face_scene.cpp synthetic_face.cpp)
+target_link_libraries(backend_test_support PUBLIC facevk facesynth vkc_test_support GTest::gtest PRIVATE cca_warnings)
+target_include_directories(backend_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/src)
+target_compile_definitions(backend_test_support PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
+
+cca_add_test(backend_device_test SOURCES backend_device_test.cpp LIBS backend_test_support)
+cca_add_test(backend_shader_test SOURCES backend_shader_test.cpp LIBS backend_test_support)
+cca_add_test(backend_tracking_test SOURCES backend_tracking_test.cpp LIBS backend_test_support)

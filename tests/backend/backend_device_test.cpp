@@ -1,0 +1,168 @@
+// The Vulkan backend's device, options and failure paths: it runs on
+// lavapipe with validation on (what CI relies on), and a missing device,
+// running out of memory or a wait that runs out are clear errors.
+#include "backend/cpu_backend.h"
+#include "backend_test_fixture.h"
+#include "face_scene.h"
+#include "synthetic_face.h"
+#include "vk/error.h"
+#include "vk/testing.h"
+
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+namespace face::testing {
+namespace {
+
+// Sets an environment variable for one scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (old_) setenv(name_, old_->c_str(), 1);
+    else unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+using DeviceTest = VulkanBackendTest;
+
+TEST_F(DeviceTest, RunsOnLavapipeWithValidation) {
+  const auto backend = make_backend(test_layouts());
+  const vkc::DeviceInfo& device = backend->device();
+  EXPECT_EQ(device.type, VK_PHYSICAL_DEVICE_TYPE_CPU) << device.describe();
+  EXPECT_TRUE(contains(device.name, "llvmpipe") || device.driver_name == "llvmpipe") << device.describe();
+  EXPECT_TRUE(backend->validation_enabled());
+  EXPECT_EQ(vulkan_device_of(*backend), &device);
+  bool logged = false;
+  for (const std::string& line : log_lines()) logged = logged || contains(line, "chosen by");
+  EXPECT_TRUE(logged) << "the device choice is logged";
+}
+
+TEST_F(DeviceTest, TheCpuBackendHasNoVulkanDevice) {
+  const CpuBackend cpu(test_layouts());
+  EXPECT_EQ(vulkan_device_of(cpu), nullptr);
+}
+
+TEST_F(DeviceTest, NoDeviceIsAClearError) {
+  const ScopedEnv icd("VK_ICD_FILENAMES", "/nonexistent/cca_no_icd.json");
+  const ScopedEnv driver("VK_DRIVER_FILES", "/nonexistent/cca_no_icd.json");
+  VulkanBackendOptions o;  // no validation layer: it would complain about the missing driver
+  o.log = [](std::string_view) {};
+  try {
+    make_vulkan_backend(test_layouts(), o);
+    FAIL() << "a backend without any Vulkan driver";
+  } catch (const vkc::Error& e) {
+    EXPECT_EQ(e.kind(), vkc::ErrorKind::kNotFound) << e.what();
+    EXPECT_TRUE(contains(e.what(), "no Vulkan device found")) << e.what();
+  }
+}
+
+TEST_F(DeviceTest, AnUnknownDeviceIsAClearError) {
+  VulkanBackendOptions o = options();
+  o.device = "no-such-gpu";
+  try {
+    make_vulkan_backend(test_layouts(), o);
+    FAIL() << "a backend on a device that does not exist";
+  } catch (const vkc::Error& e) {
+    EXPECT_EQ(e.kind(), vkc::ErrorKind::kNotFound) << e.what();
+    EXPECT_TRUE(contains(e.what(), "no-such-gpu")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "llvmpipe")) << "lists what is available: " << e.what();
+  }
+}
+
+TEST_F(DeviceTest, OptionsRejectNonsense) {
+  VulkanBackendOptions o;
+  o.workgroup_size = 48;
+  EXPECT_THROW(o.Check(), std::invalid_argument);
+  o.workgroup_size = 2048;
+  EXPECT_THROW(o.Check(), std::invalid_argument);
+  o.workgroup_size = 64;
+  o.fence_timeout = std::chrono::nanoseconds(0);
+  EXPECT_THROW(o.Check(), std::invalid_argument);
+}
+
+class FailureTest : public VulkanBackendTest {
+ protected:
+  FailureTest() : scene_({160, 120}, 5), b0_(scene_.rest(60.0f)), frame_(scene_.grey_at(b0_)) {}
+  TrainedFace face() { return synthetic_face(3, *test_layouts(), scene_.geometry(), scene_.camera(), b0_, frame_, 1); }
+  FaceScene scene_;
+  State b0_;
+  cv::Mat frame_;
+};
+
+TEST_F(FailureTest, OutOfDeviceMemoryIsAClearErrorAndTheBackendStaysUsable) {
+  const auto backend = make_backend(test_layouts());
+  const TrainedFace trained = face();
+  {
+    const vkc::testing::ScopedAllocationFailures fail(1);
+    try {
+      backend->add_stream(trained);
+      FAIL() << "an allocation that fails";
+    } catch (const vkc::Error& e) {
+      EXPECT_TRUE(e.is_out_of_memory()) << e.what();
+      EXPECT_TRUE(contains(e.what(), "bytes")) << "says how much: " << e.what();
+    }
+  }
+  EXPECT_EQ(backend->add_stream(trained), 0);
+  EXPECT_EQ(backend->reference(0, SfiKind::kPose), trained.reference[0]);
+}
+
+TEST_F(FailureTest, AWaitThatRunsOutIsAnErrorNotAHang) {
+  VulkanBackendOptions o = options();
+  o.fence_timeout = std::chrono::nanoseconds(1000);
+  const TrainedFace trained = face();
+  PatchMaps maps;
+  patch_maps_at(scene_.geometry(), scene_.camera(), b0_, (*test_layouts())[SfiKind::kPose], maps);
+  try {
+    // Construction and add_stream upload and wait too: whichever wait comes first must fail.
+    const auto backend = make_backend(test_layouts(), o);
+    std::vector<int> streams;
+    for (int s = 0; s < 64; ++s) {
+      streams.push_back(backend->add_stream(trained));
+      backend->set_frame(s, frame_);
+    }
+    const std::vector<const PatchMaps*> all(streams.size(), &maps);
+    std::vector<Eigen::VectorXf> deltas(streams.size());
+    backend->solve(0, streams, all, deltas);
+    FAIL() << "64 streams uploaded and solved within microseconds";
+  } catch (const vkc::Error& e) {
+    EXPECT_EQ(e.kind(), vkc::ErrorKind::kTimeout) << e.what();
+    EXPECT_TRUE(contains(e.what(), "device may be lost")) << e.what();
+  }
+}  // Nothing was freed under the late work: validation would say so at TearDown.
+
+TEST_F(FailureTest, ProfilesEveryShaderItRuns) {
+  VulkanBackendOptions o = options();
+  o.profile = true;
+  o.blocks_per_stream = 3;  // partial sums, then the reduce pass
+  const auto backend = make_backend(test_layouts(), o);
+  backend->add_stream(face());
+  backend->set_frame(0, frame_);
+  PatchMaps maps;
+  patch_maps_at(scene_.geometry(), scene_.camera(), b0_, (*test_layouts())[SfiKind::kPose], maps);
+  const int stream = 0;
+  const PatchMaps* one = &maps;
+  std::vector<Eigen::VectorXf> deltas(1);
+  backend->solve(0, {&stream, 1}, {&one, 1}, deltas);
+  const auto times = backend->profile();
+  ASSERT_EQ(times.size(), 2u);
+  EXPECT_EQ(times[0].shader, "solve.comp");
+  EXPECT_EQ(times[1].shader, "reduce.comp");
+  for (const auto& t : times) {
+    EXPECT_EQ(t.dispatches, 1u) << t.shader;
+    EXPECT_GT(t.total_ms, 0.0) << t.shader;
+  }
+}
+
+}  // namespace
+}  // namespace face::testing

@@ -1,0 +1,57 @@
+#include "backend_test_fixture.h"
+
+#include "test_data.h"
+#include "vk/error.h"
+#include "vk/physical_device.h"
+
+#include <iostream>
+
+namespace face::testing {
+
+void VulkanBackendTest::SetUp() {
+  // A bare instance to ask whether there is any device at all.
+  try {
+    vkc::InstanceOptions probe;
+    probe.log = [](std::string_view) {};
+    const vkc::Instance instance(probe);
+    if (!vkc::list_devices(instance).empty()) return;
+  } catch (const vkc::Error& e) {
+    if (e.result() != VK_ERROR_INCOMPATIBLE_DRIVER) throw;
+  }
+  if (vkc_test::env_flag("CCA_ALLOW_NO_VULKAN")) GTEST_SKIP() << "no Vulkan device found (CCA_ALLOW_NO_VULKAN=1)";
+  GTEST_FAIL() << "no Vulkan device found: install mesa-vulkan-drivers (lavapipe) or set CCA_ALLOW_NO_VULKAN=1 to skip";
+}
+
+void VulkanBackendTest::TearDown() {
+  const auto remaining = messages_->take();
+  for (const std::string& m : remaining) ADD_FAILURE() << "validation message: " << m;
+  EXPECT_TRUE(remaining.empty()) << remaining.size() << " validation message(s); see above";
+}
+
+VulkanBackendOptions VulkanBackendTest::options() const {
+  VulkanBackendOptions o;
+  o.validation = true;
+  o.synchronization_validation = true;
+  o.on_validation_message = [log = messages_](const vkc::ValidationMessage& m) { log->add(m); };
+  o.log = [lines = log_lines_](std::string_view line) {
+    lines->emplace_back(line);
+    std::cerr << "[vkc] " << line << '\n';
+  };
+  return o;
+}
+
+std::unique_ptr<VulkanBackend> VulkanBackendTest::make_backend(std::shared_ptr<const SfiLayouts> layouts) const {
+  return make_backend(std::move(layouts), options());
+}
+
+std::unique_ptr<VulkanBackend> VulkanBackendTest::make_backend(std::shared_ptr<const SfiLayouts> layouts,
+                                                               const VulkanBackendOptions& o) const {
+  return make_vulkan_backend(std::move(layouts), o);
+}
+
+std::shared_ptr<const SfiLayouts> test_layouts() {
+  static const std::shared_ptr<const SfiLayouts> layouts = SfiLayouts::build(candide());
+  return layouts;
+}
+
+}  // namespace face::testing

@@ -1,0 +1,52 @@
+#pragma once
+// One benchmark run of cca-bench: N streams of the same pre-decoded
+// synthetic sequence, each trained on its own (own state, x_ref and G),
+// advanced together by MultiTracker::track on one backend, every call timed.
+
+#include "geometry/camera.h"
+#include "model/face_geometry.h"
+#include "track/tracker_options.h"
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace face::tools {
+
+struct BenchSequence {
+  const FaceGeometry* geometry = nullptr;
+  Camera camera;
+  State first_state;
+  std::vector<cv::Mat> greys;  // frame 0 trains; the rest are tracked, looping
+};
+
+struct BenchSettings {
+  std::string backend;      // "cpu" or "vulkan"
+  int streams = 1;
+  int frames = 50;          // track() calls, each one frame of every stream
+  TrackerOptions tracker;
+  std::string device;       // Vulkan device selector
+  bool profile = true;      // Vulkan: device_ms_per_frame from timestamps on 10 extra, untimed frames
+  std::uint32_t workgroup_size = 0, blocks = 0;
+  std::string frame_layout = "auto";
+};
+
+// "Per frame" below is per track() call: one frame of every stream.
+// host_ms_per_frame is the timed wall time per frame less device_ms_per_frame.
+struct BenchResult {
+  std::string backend, device;
+  int streams = 0, frames = 0;
+  double tracked_frames_per_s = 0;
+  double latency_ms_p50 = 0, latency_ms_p95 = 0;
+  double host_ms_per_frame = 0, device_ms_per_frame = 0;
+  std::uint64_t bytes_per_stream_host = 0, bytes_per_stream_device = 0;
+  double training_s_per_stream = 0;
+  double lost_fraction = 0;  // of tracked frames marked lost (a sanity check, not a speed)
+  std::string shader_times;  // "solve.comp 12.3 ms, ..." when profiled
+};
+
+BenchResult run_bench(const BenchSequence& sequence, const BenchSettings& settings);
+
+}  // namespace face::tools
