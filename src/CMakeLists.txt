@@ -2,6 +2,7 @@
 # the backends. Uses vk/ and cca/; neither of those uses it.
 add_library(facetrack STATIC
   backend/cpu_backend.cpp
+  backend/tracking_backend.cpp
   eval/track_metrics.cpp
   geometry/pose.cpp
   io/atomic_file.cpp
@@ -17,6 +18,7 @@ add_library(facetrack STATIC
   sfi/sfi_layout.cpp
   sfi/warp.cpp
   track/init_fit.cpp
+  track/loss_check.cpp
   track/multi_tracker.cpp
   track/sfi_sampler.cpp
   track/stages.cpp

@@ -13,6 +13,8 @@ int CpuBackend::add_stream(const TrainedFace& face) {
   return static_cast<int>(streams_.size()) - 1;
 }
 
+void CpuBackend::replace_stream(int index, const TrainedFace& face) { stream(index).face = face; }
+
 CpuBackend::Stream& CpuBackend::stream(int index) {
   if (index < 0 || index >= static_cast<int>(streams_.size()))
     throw std::out_of_range("no stream " + std::to_string(index) + " in the CPU backend");

@@ -15,6 +15,7 @@ class CpuBackend final : public TrackingBackend {
 
   std::string name() const override { return "cpu"; }
   int add_stream(const TrainedFace& face) override;
+  void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
   void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
              std::span<Eigen::VectorXf> deltas) override;

@@ -36,6 +36,8 @@ class TrackingBackend {
   // on the device). All streams of a backend use the same variant. Returns
   // the stream's index.
   virtual int add_stream(const TrainedFace& face) = 0;
+  // Replaces a stream's stages and references after it was retrained.
+  virtual void replace_stream(int stream, const TrainedFace& face);
   // The stream's current 8-bit grey frame; it must stay alive and unchanged
   // until the next set_frame for that stream.
   virtual void set_frame(int stream, const cv::Mat& grey) = 0;

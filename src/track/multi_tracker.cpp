@@ -1,5 +1,7 @@
 #include "track/multi_tracker.h"
 
+#include "track/loss_check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -13,6 +15,8 @@ MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<Tracki
   options_.Check();
   if (!backend_ || !layouts_) throw std::invalid_argument("the multi-stream tracker needs a backend and SFI layouts");
   stages_ = variant_stages(options_.variant);
+  for (const StageSpec& spec : stages_)
+    if (std::find(used_sfis_.begin(), used_sfis_.end(), spec.sfi) == used_sfis_.end()) used_sfis_.push_back(spec.sfi);
   for (const StageSpec& spec : stages_) {
     std::vector<int> params;
     for (ParamGroup g : spec.groups) {
@@ -29,7 +33,8 @@ int MultiTracker::add_stream(const FaceGeometry& geometry, const Camera& camera,
   const TrainedFace face = train_face(geometry, camera, b0, first_grey, options_, *layouts_);
   const int index = backend_->add_stream(face);
   if (index != stream_count()) throw std::logic_error("backend stream numbering disagrees with the tracker's");
-  streams_.push_back({geometry, camera, b0, face.training_seconds});
+  Stream stream{geometry, camera, b0, face.training_seconds, first_grey.size(), b0[kTz], b0};
+  streams_.push_back(std::move(stream));
   return index;
 }
 
@@ -42,17 +47,41 @@ void MultiTracker::compute_maps(SfiKind sfi, std::span<const int> which) {
   }
 }
 
+std::vector<bool> MultiTracker::choose_starts(std::span<const cv::Mat> greys) {
+  std::vector<bool> relocated(streams_.size(), false);
+  for (size_t s = 0; s < streams_.size(); ++s) {
+    Stream& st = streams_[s];
+    if (st.lost_run == 0) continue;
+    // Where the last frames left the state is not to be trusted: an occluder
+    // or a cut drags it anywhere.
+    st.state = st.last_good;
+    if (relocator_ && (st.lost_run - 1) % options_.recovery.relocate_every == 0) {
+      if (const std::optional<State> found = relocator_(static_cast<int>(s), greys[s])) {
+        st.state = clamp_animation(*found);
+        relocated[s] = true;
+      }
+    }
+  }
+  return relocated;
+}
+
 std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
   if (greys.size() != streams_.size())
     throw std::invalid_argument("track() got " + std::to_string(greys.size()) + " frames for " +
                                 std::to_string(streams_.size()) + " streams");
   std::vector<int> all(streams_.size());
   std::iota(all.begin(), all.end(), 0);
-  std::vector<State> before(streams_.size());
   for (int s : all) {
+    if (greys[s].size() != streams_[s].frame_size)
+      throw std::invalid_argument("stream " + std::to_string(s) + "'s frame changed size from " +
+                                  std::to_string(streams_[s].frame_size.width) + "×" +
+                                  std::to_string(streams_[s].frame_size.height) + " to " +
+                                  std::to_string(greys[s].cols) + "×" + std::to_string(greys[s].rows));
     backend_->set_frame(s, greys[s]);
-    before[s] = streams_[s].state;
   }
+  const std::vector<bool> relocated = choose_starts(greys);
+  std::vector<State> start(streams_.size());
+  for (int s : all) start[s] = streams_[s].state;
 
   std::vector<Eigen::VectorXf> deltas(streams_.size());
   for (size_t stage = 0; stage < stages_.size(); ++stage) {
@@ -70,45 +99,95 @@ std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
 
   std::vector<TrackedFrame> out(streams_.size());
   for (int s : all) {
-    const bool sane = streams_[s].state.allFinite() && streams_[s].state[kTz] > 0.0f;
-    if (!sane) streams_[s].state = before[s];  // a numeric fault: keep the last good state
-    out[s].success = sane;
+    out[s].state = streams_[s].state;
+    // A numeric fault: the residual is measured at the start instead.
+    if (!streams_[s].state.allFinite() || !(streams_[s].state[kTz] > 0.0f)) streams_[s].state = start[s];
   }
-  std::vector<ResidualStats> stats(streams_.size());
-  compute_maps(SfiKind::kPose, all);
-  backend_->residual_stats(SfiKind::kPose, all, map_pointers_, stats);
+  const std::vector<float> residuals = normalized_residuals(SfiKind::kPose, all);
   const int pose_pixels = (*layouts_)[SfiKind::kPose].pixel_count();
-  std::vector<int> trusted;
+  std::vector<int> trusted, suspects;
   for (int s : all) {
     TrackedFrame& t = out[s];
-    const ResidualStats& st = stats[s];
-    t.state = streams_[s].state;
-    t.valid_fraction = static_cast<float>(st.valid) / static_cast<float>(pose_pixels);
-    if (st.valid >= 2) {
-      const double mean = st.reference_sum / st.valid;
-      const double variance = std::max(st.reference_sq / st.valid - mean * mean, 1e-12);
-      t.normalized_residual = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
-    } else {
-      t.normalized_residual = INFINITY;
-    }
-    t.success = t.success && t.normalized_residual <= options_.lost_residual &&
-                t.valid_fraction >= options_.min_valid_fraction;
-    t.confidence = std::clamp(1.0f - t.normalized_residual / std::sqrt(2.0f), 0.0f, 1.0f);
-    if (!t.success) t.confidence *= 0.5f;
+    t.valid_fraction = static_cast<float>(last_stats_[s].valid) / static_cast<float>(pose_pixels);
+    t.normalized_residual = residuals[s];
+    judge(s, t, relocated[s]);
     if (t.success) trusted.push_back(s);
+    // Found in place and still unlike the reference: maybe the face has changed.
+    if (relocated[s] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
+      suspects.push_back(s);
+    else
+      streams_[s].mismatched_run = 0;
   }
+  retrain_changed(suspects, start, greys, out);
 
   // Eq. 11, only from frames we trust: a lost frame would teach x_ref the background.
   if (options_.alpha < 1.0f && !trusted.empty()) {
-    std::vector<SfiKind> used;
-    for (const StageSpec& spec : stages_)
-      if (std::find(used.begin(), used.end(), spec.sfi) == used.end()) used.push_back(spec.sfi);
-    for (SfiKind sfi : used) {
+    for (SfiKind sfi : used_sfis_) {
       compute_maps(sfi, trusted);
       backend_->update_reference(sfi, trusted, map_pointers_, options_.alpha);
     }
   }
   return out;
+}
+
+std::vector<float> MultiTracker::normalized_residuals(SfiKind sfi, std::span<const int> which) {
+  last_stats_.assign(streams_.size(), {});
+  compute_maps(sfi, which);
+  std::vector<ResidualStats> stats(which.size());
+  backend_->residual_stats(sfi, which, map_pointers_, stats);
+  std::vector<float> out(streams_.size(), INFINITY);
+  for (size_t i = 0; i < which.size(); ++i) {
+    const ResidualStats& st = stats[i];
+    last_stats_[which[i]] = st;
+    if (st.valid < 2) continue;
+    const double mean = st.reference_sum / st.valid;
+    const double variance = std::max(st.reference_sq / st.valid - mean * mean, 1e-12);
+    out[which[i]] = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
+  }
+  return out;
+}
+
+void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
+  Stream& st = streams_[s];
+  t.relocated = relocated;
+  t.loss = assess_frame(t, options_, st.camera, st.frame_size, st.rest_depth);
+  t.success = t.loss == LossReason::kNone;
+  t.confidence = std::clamp(1.0f - t.normalized_residual / std::sqrt(2.0f), 0.0f, 1.0f);
+  if (t.success) {
+    st.last_good = st.state;
+    st.lost_run = 0;
+  } else {
+    t.confidence *= 0.5f;
+    ++st.lost_run;
+  }
+}
+
+void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const State> start,
+                                   std::span<const cv::Mat> greys, std::span<TrackedFrame> out) {
+  // An occluder spoils part of the face, a change of face or light all of it:
+  // only a stream whose every SFI mismatches is retrained, or it would learn
+  // the occluder.
+  for (SfiKind sfi : used_sfis_) {
+    if (sfi == SfiKind::kPose || suspects.empty()) continue;
+    const std::vector<float> residuals = normalized_residuals(sfi, suspects);
+    std::vector<int> still;
+    for (int s : suspects) {
+      if (residuals[s] > options_.recovery.retrain_residual)
+        still.push_back(s);
+      else
+        streams_[s].mismatched_run = 0;
+    }
+    suspects = std::move(still);
+  }
+  for (int s : suspects) {
+    Stream& st = streams_[s];
+    if (++st.mismatched_run < options_.recovery.retrain_after) continue;
+    backend_->replace_stream(s, train_face(st.geometry, st.camera, start[s], greys[s], options_, *layouts_));
+    st.state = st.last_good = start[s];
+    st.lost_run = st.mismatched_run = 0;
+    ++st.retrains;
+    out[s].retrained = true;
+  }
 }
 
 }  // namespace face

@@ -2,17 +2,29 @@
 // N independent face trackers advanced together, one frame per stream per
 // call, over one backend: each iteration stage is one backend call for all
 // streams, so a GPU backend covers every stream with one submit. The host
-// does the per-vertex work (posing meshes, patch maps, state updates).
+// does the per-vertex work (posing meshes, patch maps, state updates) and
+// decides, per stream, whether a frame can be trusted (track/loss_check.h).
+//
+// After a lost frame a stream restarts from its last trusted state, or from
+// where its relocator (a face detector) finds the face; when the face is found
+// but no longer matches the reference (options.recovery), the stream is
+// retrained on that frame.
 
 #include "backend/tracking_backend.h"
 #include "track/tracked_frame.h"
 #include "track/trained_face.h"
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 namespace face {
+
+// Finds stream `stream`'s face in `grey` after a loss: the state to restart
+// from (same camera and shape units as the stream's), or nothing.
+using Relocator = std::function<std::optional<State>(int stream, const cv::Mat& grey)>;
 
 class MultiTracker {
  public:
@@ -22,6 +34,9 @@ class MultiTracker {
   // Trains on the stream's first frame (8-bit grey) at b0; returns its index.
   int add_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0, const cv::Mat& first_grey);
 
+  // Without one, a lost stream waits at its last trusted state for the face to return.
+  void set_relocator(Relocator relocator) { relocator_ = std::move(relocator); }
+
   // greys[s] is stream s's next frame; every stream advances.
   std::vector<TrackedFrame> track(std::span<const cv::Mat> greys);
 
@@ -30,6 +45,7 @@ class MultiTracker {
   const FaceGeometry& geometry(int s) const { return streams_.at(s).geometry; }
   const Camera& camera(int s) const { return streams_.at(s).camera; }
   double training_seconds(int s) const { return streams_.at(s).training_seconds; }
+  int retrain_count(int s) const { return streams_.at(s).retrains; }
   const TrackerOptions& options() const { return options_; }
   TrackingBackend& backend() { return *backend_; }
 
@@ -39,7 +55,23 @@ class MultiTracker {
     Camera camera;
     State state;
     double training_seconds;
+    cv::Size frame_size;
+    float rest_depth;         // tz it was trained at
+    State last_good;          // state of the last trusted frame
+    int lost_run = 0;         // lost frames in a row
+    int mismatched_run = 0;   // relocated frames in a row that still did not match
+    int retrains = 0;
   };
+  // Where each stream starts this frame; true where its relocator found the face.
+  std::vector<bool> choose_starts(std::span<const cv::Mat> greys);
+  // Normalized residual (rms over the reference's std) of `sfi` per stream
+  // in `which` (indexed by stream; +inf elsewhere); keeps the raw stats.
+  std::vector<float> normalized_residuals(SfiKind sfi, std::span<const int> which);
+  // Marks stream s's frame lost or trusted and keeps its loss bookkeeping.
+  void judge(int s, TrackedFrame& t, bool relocated);
+  // Retrains, at their relocated start, the suspects whose face has changed.
+  void retrain_changed(std::vector<int> suspects, std::span<const State> start, std::span<const cv::Mat> greys,
+                       std::span<TrackedFrame> out);
   // Patch maps of `sfi` for every stream in `which` at its current state.
   void compute_maps(SfiKind sfi, std::span<const int> which);
 
@@ -47,10 +79,13 @@ class MultiTracker {
   std::unique_ptr<TrackingBackend> backend_;
   std::shared_ptr<const SfiLayouts> layouts_;
   std::vector<StageSpec> stages_;
+  std::vector<SfiKind> used_sfis_;  // each SFI the variant's stages use, once
   std::vector<std::vector<int>> stage_params_;
   std::vector<Stream> streams_;
+  Relocator relocator_;
   std::vector<PatchMaps> maps_;
   std::vector<const PatchMaps*> map_pointers_;
+  std::vector<ResidualStats> last_stats_;  // of the last normalized_residuals() call
 };
 
 }  // namespace face

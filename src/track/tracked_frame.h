@@ -3,14 +3,33 @@
 
 #include "model/face_state.h"
 
+#include <string_view>
+
 namespace face {
+
+// Why a frame was marked success = 0 (track/loss_check.h).
+enum class LossReason { kNone, kNumeric, kImplausiblePose, kOutOfFrame, kResidual };
+
+constexpr std::string_view to_string(LossReason reason) {
+  switch (reason) {
+    case LossReason::kNone: return "none";
+    case LossReason::kNumeric: return "non-finite state";
+    case LossReason::kImplausiblePose: return "implausible pose";
+    case LossReason::kOutOfFrame: return "face outside the frame";
+    case LossReason::kResidual: return "appearance does not match";
+  }
+  return "unknown";
+}
 
 struct TrackedFrame {
   State state = State::Zero();
   bool success = true;
+  LossReason loss = LossReason::kNone;  // why success is 0
   float confidence = 1.0f;        // 1 − normalized residual / √2, clamped to [0, 1]; halved when lost
   float normalized_residual = 0;  // SFI_1: rms(x − x_ref) / std(x_ref), valid pixels
   float valid_fraction = 1;       // SFI_1 pixels that could be sampled
+  bool relocated = false;         // this frame started from a re-detected face
+  bool retrained = false;         // G and x_ref were learned again on this frame
 };
 
 }  // namespace face

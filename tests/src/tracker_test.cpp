@@ -4,6 +4,7 @@
 #include "synth/face_texture.h"
 #include "synth/texture_space.h"
 #include "test_data.h"
+#include "test_scoring.h"
 #include "track/init_fit.h"
 #include "track/tracker.h"
 
@@ -40,19 +41,7 @@ class Scene {
   }
 
   // Mean vertex distance between two states, as a fraction of the face width on screen.
-  double vertex_error(const State& a, const State& b) const {
-    std::vector<Eigen::Vector2f> pa, pb;
-    geometry_.vertices_in_image(a, camera_, pa);
-    geometry_.vertices_in_image(b, camera_, pb);
-    float lo = 1e9f, hi = -1e9f;
-    double sum = 0;
-    for (size_t v = 0; v < pa.size(); ++v) {
-      sum += (pa[v] - pb[v]).norm();
-      lo = std::min(lo, pb[v].x());
-      hi = std::max(hi, pb[v].x());
-    }
-    return sum / static_cast<double>(pa.size()) / (hi - lo);
-  }
+  double vertex_error(const State& a, const State& b) const { return testing::vertex_error(geometry_, camera_, a, b); }
 
   const FaceGeometry& geometry() const { return geometry_; }
   const Camera& camera() const { return camera_; }

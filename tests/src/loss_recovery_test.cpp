@@ -1,0 +1,273 @@
+// Loss detection and recovery on synthetic sequences whose truth says when
+// the face is hidden or replaced: an occluder crossing the face, a cut to
+// another face, the face leaving the frame, and a numeric fault. Set
+// CCA_TEST_VERBOSE=1 to print every frame's evidence (how the bounds below
+// were measured).
+
+#include "backend/cpu_backend.h"
+#include "io/video.h"
+#include "synth/background.h"
+#include "synth/face_texture.h"
+#include "synth/scene.h"
+#include "synth/sequence.h"
+#include "synth/texture_space.h"
+#include "test_data.h"
+#include "test_scoring.h"
+#include "track/loss_check.h"
+#include "track/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace face {
+namespace {
+
+synth::SynthOptions sequence_options(std::uint32_t seed, int frames) {
+  synth::SynthOptions o;
+  o.out_dir = "unused";
+  o.trajectory.frames = frames;
+  o.trajectory.seed = seed;
+  o.trajectory.max_yaw_deg = 15.0f;
+  o.degradation.noise_sigma = 2.0f;
+  return o;
+}
+
+void print_frame(const char* what, int f, const TrackedFrame& t, double error) {
+  if (!std::getenv("CCA_TEST_VERBOSE")) return;
+  std::printf("%s f=%d nr=%.3f valid=%.2f success=%d loss=%s relocated=%d retrained=%d err=%.4f\n", what, f,
+              t.normalized_residual, t.valid_fraction, t.success, std::string(to_string(t.loss)).c_str(),
+              t.relocated, t.retrained, error);
+}
+
+std::shared_ptr<const SfiLayouts> layouts() {
+  static const auto shared = SfiLayouts::build(testing::candide());
+  return shared;
+}
+
+TEST(LossCheck, EachKindOfEvidenceIsNamed) {
+  const TrackerOptions options;
+  const Camera camera = Camera::default_for(360, 288);
+  const cv::Size size(360, 288);
+  TrackedFrame t;
+  t.state = State::Zero();
+  t.state[kTz] = 3.6f;
+  t.normalized_residual = 0.2f;
+  EXPECT_EQ(assess_frame(t, options, camera, size, 3.6f), LossReason::kNone);
+  TrackedFrame bad = t;
+  bad.state[kJawDrop] = NAN;
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kNumeric);
+  bad = t;
+  bad.state[kRy] = 80.0f;
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kImplausiblePose);
+  bad = t;
+  bad.state[kTz] = 3.6f * 3.0f;  // the face a third of its trained size
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kImplausiblePose);
+  bad = t;
+  bad.state[kTx] = 1.9f;  // 360 · 1.9 / 3.6 = 190 px right of the centre: outside
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kOutOfFrame);
+  bad = t;
+  bad.valid_fraction = 0.3f;
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kOutOfFrame);
+  bad = t;
+  bad.normalized_residual = 1.2f;
+  EXPECT_EQ(assess_frame(bad, options, camera, size, 3.6f), LossReason::kResidual);
+}
+
+// An occluder 80% of the face wide crosses it. Without a detector the
+// tracker waits at its last trusted state and picks the face up again by
+// itself; with one that keeps finding the face behind the occluder (the
+// truth, the worst case), it must not retrain on the occluded face.
+void track_through_occluder(bool with_relocator) {
+  synth::SynthOptions o = sequence_options(31, 120);
+  o.degradation.occlusion = true;
+  o.degradation.occlusion_start = 0.35f;
+  o.degradation.occlusion_end = 0.65f;
+  o.degradation.occlusion_size = 0.8f;
+  synth::SyntheticSequence seq(testing::candide(), o);
+  const synth::Scene& scene = seq.scene();
+  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
+  tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), to_grey(seq.frame(0).bgr));
+  int f = 1;
+  if (with_relocator) tracker.set_relocator([&](int, const cv::Mat&) -> std::optional<State> { return seq.state(f); });
+  int heavy = 0, heavy_lost = 0, clear_after = 0, clear_after_good = 0;
+  for (; f < seq.frame_count(); ++f) {
+    const synth::SynthFrame frame = seq.frame(f);
+    const cv::Mat grey = to_grey(frame.bgr);
+    const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&grey, 1))[0];
+    const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
+    print_frame(with_relocator ? "occluded+relocator" : "occluded", f, t, error);
+    // Measured (seed 31): lost on every frame with ≥ 32% of the face hidden
+    // (residual 1.0–1.3, or under half of SFI_1 usable); success again from
+    // 30% down; 0.1–0.3% error once the occluder has passed.
+    if (frame.occluded_fraction >= 0.4f) {
+      ++heavy;
+      heavy_lost += !t.success;
+    }
+    if (f >= 85) {  // the occluder left the face at frame 78
+      ++clear_after;
+      clear_after_good += t.success && error < 0.01;
+    }
+  }
+  ASSERT_GT(heavy, 5);
+  if (with_relocator) {
+    // Restarted at the truth behind the occluder, 3 of 9 such frames reach a
+    // residual of 0.88–0.89, under the 0.9 threshold (the talking face's
+    // hardest tracked frame reaches 0.79; docs/TRACKING.md).
+    EXPECT_GE(2 * heavy_lost, heavy) << "most frames with ≥ 40% of the face hidden must be marked lost";
+  } else {
+    EXPECT_EQ(heavy_lost, heavy) << "frames with ≥ 40% of the face hidden must be marked lost";
+  }
+  EXPECT_EQ(clear_after_good, clear_after) << "after the occluder the track must be back within 1% of the face width";
+  EXPECT_EQ(tracker.retrain_count(0), 0) << "an occluder must not be learned";
+}
+
+TEST(LossRecovery, OccluderIsFlaggedAndTrackingResumesAfterIt) { track_through_occluder(false); }
+TEST(LossRecovery, OccluderIsNotLearnedWhenTheDetectorFindsTheFaceBehindIt) { track_through_occluder(true); }
+
+// A cut to another, smaller face in dimmer light: lost at once; the
+// relocator (the truth off by a typical landmark-fit error, standing in for
+// the face detector) restarts the stream there, and since the new face does
+// not match the old reference, it is retrained and tracked on.
+TEST(LossRecovery, CutToAnotherFaceIsRelocatedAndRetrained) {
+  synth::SyntheticSequence a(testing::candide(), sequence_options(41, 40));
+  synth::SynthOptions ob = sequence_options(42, 120);
+  ob.face_px = 90.0f;
+  synth::SyntheticSequence b(testing::candide(), ob);
+  const synth::Scene& scene = a.scene();
+  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
+  tracker.add_stream(scene.geometry(), scene.camera(), a.state(0), to_grey(a.frame(0).bgr));
+  constexpr int kCut = 40;
+  int f = 1;
+  int relocations = 0;
+  tracker.set_relocator([&](int, const cv::Mat&) -> std::optional<State> {
+    ++relocations;
+    if (f < kCut) return std::nullopt;
+    State found = b.state(f);
+    found[kRy] += 3.0f;
+    found[kTx] += 0.02f * scene.geometry().face_width();
+    return found;
+  });
+  int first_lost = -1, retrained_at = -1, good_after = 0;
+  for (; f < 100; ++f) {
+    const bool cut = f >= kCut;
+    cv::Mat bgr = cut ? b.frame(f).bgr : a.frame(f).bgr;
+    if (cut) bgr.convertTo(bgr, -1, 0.55);  // the light is dimmer after the cut
+    const cv::Mat grey = to_grey(bgr);
+    const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&grey, 1))[0];
+    const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, cut ? b.state(f) : a.state(f));
+    print_frame("cut", f, t, error);
+    if (!cut) {
+      EXPECT_TRUE(t.success) << "frame " << f << " before the cut";
+    }
+    if (!t.success && first_lost < 0) first_lost = f;
+    if (t.retrained && retrained_at < 0) retrained_at = f;
+    if (f >= kCut + 10) good_after += t.success && error < 0.03;
+  }
+  EXPECT_EQ(first_lost, kCut) << "the cut must be noticed on its first frame";
+  EXPECT_EQ(relocations, retrained_at - kCut) << "the relocator runs on every lost frame until the retrain";
+  EXPECT_EQ(tracker.retrain_count(0), 1);
+  EXPECT_GE(retrained_at, kCut + 1 + TrackerOptions{}.recovery.retrain_after - 1);
+  EXPECT_LE(retrained_at, kCut + 6);
+  EXPECT_EQ(good_after, 100 - (kCut + 10)) << "tracked within 3% of the face width after the retrain";
+}
+
+// The head moves sideways out of the picture and back; a relocator (the
+// truth, standing in for the detector) finds it once it is back inside.
+TEST(LossRecovery, FaceLeavingTheFrameIsFlagged) {
+  const CandideModel& model = testing::candide();
+  const auto space = synth::TextureSpace::for_model(model);
+  synth::Scene scene(model, std::vector<float>(model.shape_units.size(), 0.0f),
+                     synth::procedural_face_texture(model, space, 5),
+                     synth::procedural_background(cv::Size(360, 288), 5), Camera::default_for(360, 288));
+  const State rest = scene.rest_state(120.0f);
+  cv::Mat frame;
+  auto grey_at = [&](const State& b) {
+    scene.render(b, frame);
+    return to_grey(frame);
+  };
+  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
+  tracker.add_stream(scene.geometry(), scene.camera(), rest, grey_at(rest));
+  const float width = scene.geometry().face_width();
+  State b = rest;
+  int step = 0;
+  tracker.set_relocator([&](int, const cv::Mat&) -> std::optional<State> {
+    if (step > 8) return std::nullopt;  // a detector needs most of the face in view
+    return b;
+  });
+  for (int f = 1; f <= 60; ++f) {
+    // 0.1 face widths per frame out to 3 face widths (the face's centre
+    // leaves the 360 px frame at 1.5), then straight back in.
+    step = f <= 30 ? f : 60 - f;
+    b = rest;
+    b[kTx] += 0.1f * width * static_cast<float>(step);
+    const cv::Mat grey = grey_at(b);
+    const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&grey, 1))[0];
+    print_frame("leaving", f, t, testing::vertex_error(scene.geometry(), scene.camera(), t.state, b));
+    if (step >= 20) {
+      EXPECT_FALSE(t.success) << "frame " << f << ": the face is out of the frame";
+    }
+    if (step <= 5) {
+      EXPECT_TRUE(t.success) << "frame " << f << ": the face is well inside";
+    }
+  }
+}
+
+// The CPU backend, but returning NaN updates on request, as a numerical
+// blow-up would.
+class FaultyBackend : public TrackingBackend {
+ public:
+  explicit FaultyBackend(std::shared_ptr<const SfiLayouts> layouts) : cpu_(std::move(layouts)) {}
+  bool poison = false;
+
+  std::string name() const override { return "faulty cpu"; }
+  int add_stream(const TrainedFace& face) override { return cpu_.add_stream(face); }
+  void set_frame(int stream, const cv::Mat& grey) override { cpu_.set_frame(stream, grey); }
+  void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+             std::span<Eigen::VectorXf> deltas) override {
+    cpu_.solve(stage, streams, maps, deltas);
+    if (poison)
+      for (auto& d : deltas) d.setConstant(NAN);
+  }
+  void residual_stats(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+                      std::span<ResidualStats> stats) override {
+    cpu_.residual_stats(sfi, streams, maps, stats);
+  }
+  void update_reference(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+                        float alpha) override {
+    cpu_.update_reference(sfi, streams, maps, alpha);
+  }
+  std::vector<float> reference(int stream, SfiKind sfi) const override { return cpu_.reference(stream, sfi); }
+
+ private:
+  CpuBackend cpu_;
+};
+
+TEST(LossRecovery, NumericFaultKeepsTheLastGoodStateAndRecovers) {
+  synth::SyntheticSequence seq(testing::candide(), sequence_options(51, 12));
+  const synth::Scene& scene = seq.scene();
+  auto backend = std::make_unique<FaultyBackend>(layouts());
+  FaultyBackend* faulty = backend.get();
+  MultiTracker tracker(TrackerOptions{}, std::move(backend), layouts());
+  tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), to_grey(seq.frame(0).bgr));
+  for (int f = 1; f < seq.frame_count(); ++f) {
+    faulty->poison = f == 6;
+    const cv::Mat grey = to_grey(seq.frame(f).bgr);
+    const State before = tracker.state(0);
+    const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&grey, 1))[0];
+    if (f == 6) {
+      EXPECT_FALSE(t.success);
+      EXPECT_EQ(t.loss, LossReason::kNumeric);
+      EXPECT_TRUE(tracker.state(0).allFinite());
+      EXPECT_EQ(tracker.state(0), before) << "the state must fall back to where the frame started";
+    } else {
+      EXPECT_TRUE(t.success) << "frame " << f;
+      // Frame 7 starts from frame 5's state: two frames of motion to catch up.
+      EXPECT_LT(testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f)), 0.02) << "frame " << f;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace face
