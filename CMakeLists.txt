@@ -29,10 +29,21 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs calib3d objdetect)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# dlib (Debian libdlib-dev + libdlib-data) gives --init auto its face detector
+# and 68 landmarks; without it --init auto falls back to OpenCV's Haar cascade.
+set(CCA_WITH_DLIB AUTO CACHE STRING "Build the dlib face detector: AUTO (when found), ON (required), OFF")
+set_property(CACHE CCA_WITH_DLIB PROPERTY STRINGS AUTO ON OFF)
+if(CCA_WITH_DLIB STREQUAL "ON")
+  find_package(dlib CONFIG REQUIRED)
+elseif(CCA_WITH_DLIB STREQUAL "AUTO")
+  find_package(dlib CONFIG QUIET)
+elseif(NOT CCA_WITH_DLIB STREQUAL "OFF")
+  message(FATAL_ERROR "CCA_WITH_DLIB must be AUTO, ON or OFF (it is '${CCA_WITH_DLIB}')")
+endif()
 
 # Where tests and tools that say so look for ../shared/data (never shipped).
 set(CCA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH

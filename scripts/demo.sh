@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job on the bundled example: a synthetic talking head with exact
 # ground truth is rendered, tracked and scored; the overlay shows the tracked
-# mesh. With the paper's video at ../shared/data, its first 500 frames are
-# tracked too. Outputs go to out/demo/.
+# mesh. Then the paper's talking-face video (../shared/data or data/) is
+# tracked whole from --init auto, plotted (pose and animation units against
+# time, blink count) and compared with dlib's landmarks. Outputs go to out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${CCA_BUILD_DIR:-build}/tools
@@ -16,11 +17,26 @@ echo "== synthetic sequence (300 frames, ±20° yaw, H.264)" >&2
 "$bin/cca-synth/cca-synth" overlay "$out/synth/video.mp4" "$out/synth-track.csv" "$out/synth-overlay.mp4" \
   --png-every 100 --png-dir "$out/synth-png"
 
-video=../shared/data/talking-face-franck.webm
-if [[ -f $video ]]; then
-  echo "== the paper's talking face, first 500 frames" >&2
-  "$bin/cca-track/cca-track" "$video" --init docs/examples/franck-init.json --out "$out/franck-track.csv" --frames 500
-  "$bin/cca-synth/cca-synth" overlay "$video" "$out/franck-track.csv" "$out/franck-overlay.mp4" \
-    --png-every 100 --png-dir "$out/franck-png"
+# The paper's video: ../shared/data beside the checkout, or data/ where
+# scripts/setup.sh fetched it. All 4998 frames, initialized by the detector.
+video=""
+for candidate in ../shared/data/talking-face-franck.webm data/talking-face-franck.webm; do
+  if [[ -f $candidate ]]; then video=$candidate; break; fi
+done
+if [[ -n $video ]]; then
+  echo "== the paper's talking face ($video), all frames, --init auto" >&2
+  "$bin/cca-track/cca-track" "$video" --init auto --out "$out/franck-track.csv" --overlay "$out/franck-overlay.mp4"
+  # Agreement with dlib's landmarks on every frame (docs/TALKING-FACE.md); needs a build with dlib.
+  dlib=(--dlib "$out/franck-agreement.csv")
+  if ! "$bin/cca-landmarks/cca-landmarks" "$video" "$out/franck-track.csv" --out "$out/franck-agreement.csv" \
+    --json "$out/franck-agreement.json"; then
+    echo "demo: no agreement with dlib's landmarks (see the line above)" >&2
+    dlib=()
+  fi
+  scripts/plot_track.py "$out/franck-track.csv" --title "talking face (franck), --init auto" "${dlib[@]}" \
+    --pose "$out/franck-pose.png" --units "$out/franck-animation.png" --eyes "$out/franck-eyes.png" \
+    --blinks "$out/franck-blinks.json"
+else
+  echo "== no talking-face video in ../shared/data or data/ (scripts/setup.sh fetches it): skipped" >&2
 fi
 echo "demo outputs in $out/" >&2

@@ -2,6 +2,8 @@
 # the backends. Uses vk/ and cca/; neither of those uses it.
 add_library(facetrack STATIC
   backend/cpu_backend.cpp
+  backend/cpu_backend_options.cpp
+  backend/thread_pool.cpp
   backend/tracking_backend.cpp
   eval/track_metrics.cpp
   geometry/pose.cpp
@@ -17,6 +19,7 @@ add_library(facetrack STATIC
   sfi/patch_maps.cpp
   sfi/sfi_layout.cpp
   sfi/warp.cpp
+  sfi/warp_avx2.cpp
   track/init_fit.cpp
   track/loss_check.cpp
   track/multi_tracker.cpp
@@ -28,7 +31,12 @@ add_library(facetrack STATIC
   track/training_grid.cpp
 )
 target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facetrack PUBLIC cca Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json cca_warnings)
+# The AVX2 warp must round as the scalar reference does (same valid set, same
+# values): no multiply-add contracted into an FMA in either, whatever -march.
+# The AVX2 kernels get their instruction set from a function attribute, not
+# from flags here (sfi/warp_avx2.cpp says why).
+set_source_files_properties(sfi/warp.cpp sfi/warp_avx2.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+target_link_libraries(facetrack PUBLIC cca Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads PRIVATE nlohmann_json::nlohmann_json cca_warnings)
 target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(facetrack PRIVATE
   CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -36,3 +44,4 @@ target_compile_definitions(facetrack PRIVATE
 
 add_subdirectory(synth)
 add_subdirectory(backend/vulkan)
+add_subdirectory(detect)

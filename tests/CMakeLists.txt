@@ -12,7 +12,7 @@ function(cca_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endfunction()
 
-set(CCA_TEST_MODULES "vk;cca;src;synth;tools;backend" CACHE STRING "Test folders to build (all by default)")
+set(CCA_TEST_MODULES "vk;cca;src;synth;tools;backend;detect" CACHE STRING "Test folders to build (all by default)")
 foreach(module ${CCA_TEST_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -1,14 +1,16 @@
 #include "vk/debug_utils.h"
 
 #include <string>
+#include <utility>
 
 #include "vk/error.h"
 #include "vk/log.h"
 
 namespace vkc {
 
-DebugUtils::DebugUtils(VkInstance instance, bool extension_enabled) {
+DebugUtils::DebugUtils(VkInstance instance, bool extension_enabled, NameObserver on_name) {
   if (!extension_enabled || instance == VK_NULL_HANDLE) return;
+  if (on_name) on_name_ = std::make_shared<const NameObserver>(std::move(on_name));
   set_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
       vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
   begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
@@ -34,6 +36,8 @@ void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64
     if (result != VK_SUCCESS) {
       log_line({}, "warning: " + describe_failure(result, "vkSetDebugUtilsObjectNameEXT",
                                                   "naming object '" + name_z + "'"));
+    } else if (on_name_) {
+      (*on_name_)(type, name);
     }
   } catch (...) {
     // Out of host memory while building the name: naming is only a debugging aid.

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string_view>
 #include <type_traits>
 
@@ -11,11 +13,17 @@
 
 namespace vkc {
 
+// Sees every name that was set (tests check that each object is named).
+using NameObserver = std::function<void(VkObjectType type, std::string_view name)>;
+
 class DebugUtils {
  public:
   DebugUtils() = default;
   // Loads the entry points from `instance`; leaves them null when disabled.
-  DebugUtils(VkInstance instance, bool extension_enabled);
+  // Without the extension (a loader or driver that lacks it) naming and
+  // labelling are skipped by design: they only help debugging tools, and no
+  // result of the program depends on them.
+  DebugUtils(VkInstance instance, bool extension_enabled, NameObserver on_name = {});
 
   bool enabled() const noexcept { return set_name_ != nullptr; }
 
@@ -33,6 +41,8 @@ class DebugUtils {
   PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
   PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
   PFN_vkCmdInsertDebugUtilsLabelEXT insert_label_ = nullptr;
+  // Shared by the copies held by the device and its command buffers.
+  std::shared_ptr<const NameObserver> on_name_;
 };
 
 // Handles are pointers on 64-bit builds and uint64_t on 32-bit ones.

@@ -6,6 +6,7 @@
 
 #include "vk/device.h"
 #include "vk/error.h"
+#include "vk/testing.h"
 
 namespace vkc {
 
@@ -44,8 +45,12 @@ void Fence::destroy() noexcept {
 
 void Fence::wait(std::string_view purpose, std::chrono::nanoseconds timeout) const {
   const auto ns = static_cast<std::uint64_t>(timeout.count() < 0 ? 0 : timeout.count());
-  const VkResult result = vkWaitForFences(device_, 1, &fence_, VK_TRUE, ns);
-  const std::string what = "waiting on fence '" + name_ + "' for " + std::string(purpose);
+  VkResult result = vkWaitForFences(device_, 1, &fence_, VK_TRUE, ns);
+  std::string what = "waiting on fence '" + name_ + "' for " + std::string(purpose);
+  if (result == VK_SUCCESS && testing::consume_device_loss()) {
+    result = VK_ERROR_DEVICE_LOST;
+    what += " [injected by vkc::testing::lose_device_at_next_waits]";
+  }
   if (result == VK_TIMEOUT) {
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.3g", static_cast<double>(ns) / 1e6);

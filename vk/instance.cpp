@@ -128,7 +128,7 @@ Instance::Instance(const InstanceOptions& options) : state_(std::make_unique<Mes
   }
   check(created, "vkCreateInstance", "creating the Vulkan " + version_string(api_version_) + " instance");
 
-  debug_utils_ = DebugUtils(instance_, debug_utils);
+  debug_utils_ = DebugUtils(instance_, debug_utils, options.on_object_name);
   if (debug_utils) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));

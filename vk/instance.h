@@ -40,6 +40,8 @@ struct InstanceOptions {
   // Called for each warning or error message, from whichever thread raised it.
   std::function<void(const ValidationMessage&)> on_message;
   LogSink log;  // Where the layer choice is reported; stderr when empty.
+  // Called with every debug-utils object name that was set (tests); never without the extension.
+  NameObserver on_object_name;
 };
 
 class Instance {

@@ -1,19 +1,29 @@
 #pragma once
-// The CPU backend: the scalar reference warp of sfi/warp.h and Eigen's r·G.
-// It is the reference every other backend is tested against.
+// The CPU backend: the warp of sfi/warp.h and Eigen's r·G, or, where the CPU
+// has AVX2 and FMA, the kernels of sfi/warp_avx2.h (warp, residual and r·G
+// fused into one pass); each backend call is split over a pool of threads by
+// stream. With CpuSimd::kOff and one thread it is the scalar reference every
+// other backend is tested against.
 
+#include "backend/cpu_backend_options.h"
+#include "backend/thread_pool.h"
 #include "backend/tracking_backend.h"
 #include "track/sfi_sampler.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace face {
 
 class CpuBackend final : public TrackingBackend {
  public:
-  explicit CpuBackend(std::shared_ptr<const SfiLayouts> layouts);
+  explicit CpuBackend(std::shared_ptr<const SfiLayouts> layouts, const CpuBackendOptions& options = {});
 
-  std::string name() const override { return "cpu"; }
+  // "cpu (avx2, 2 threads)" or "cpu (scalar, 1 thread)".
+  std::string name() const override;
+  bool uses_simd() const { return simd_; }
+  int threads() const { return pool_.workers(); }
+
   int add_stream(const TrainedFace& face) override;
   void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
@@ -28,17 +38,33 @@ class CpuBackend final : public TrackingBackend {
  private:
   struct Stream {
     TrainedFace face;
+    std::vector<Eigen::VectorXf> bias;  // per stage: predict(r) = r·G + bias, added after the fused r·G
     cv::Mat frame;
   };
+  // One per worker, so that workers never share a buffer.
+  struct Scratch {
+    std::vector<float> sample, residual;
+    std::vector<std::uint8_t> valid;
+  };
+
+  static Stream make_stream(const TrainedFace& face);
   Stream& stream(int index);
   const Stream& stream(int index) const;
-  // Samples `sfi` of stream s at `maps` into sample_ / valid_.
-  int sample(const Stream& s, SfiKind sfi, const PatchMaps& maps);
+  // Throws when the stream's variant has no `sfi`.
+  void check_uses(const Stream& s, SfiKind sfi) const;
+  // Samples `sfi` of stream s at `maps` into scratch.sample / scratch.valid (scalar path).
+  int sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
+  void solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
+                 Eigen::VectorXf& delta) const;
+  // Calls body(i, scratch) for i in [0, count) on the pool, each worker with its own scratch.
+  template <typename Body>
+  void for_each_item(std::size_t count, const Body& body);
 
   std::shared_ptr<const SfiLayouts> layouts_;
+  bool simd_;
   std::vector<Stream> streams_;
-  std::vector<float> sample_, residual_;
-  std::vector<std::uint8_t> valid_;
+  std::vector<Scratch> scratch_;
+  ThreadPool pool_;  // last: its threads stop before the rest is destroyed
 };
 
 }  // namespace face

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <system_error>
@@ -37,7 +38,8 @@ bool VideoReader::read(cv::Mat& bgr) {
   if (!first_.empty()) {
     bgr = first_;
     first_.release();
-  } else if (!capture_.read(bgr) || bgr.empty()) {
+  } else if (ended_ || !capture_.read(bgr) || bgr.empty()) {
+    ended_ = true;
     return false;
   }
   if (bgr.size() != size_)
@@ -46,6 +48,18 @@ bool VideoReader::read(cv::Mat& bgr) {
                              std::to_string(size_.width) + "x" + std::to_string(size_.height));
   ++frames_read_;
   return true;
+}
+
+bool VideoReader::ended_early() const {
+  if (!ended_ || frame_count_hint_ <= 0) return false;
+  const int tolerance = std::max(1, frame_count_hint_ / 50);
+  return frames_read_ < frame_count_hint_ - tolerance;
+}
+
+std::string VideoReader::early_end_message() const {
+  if (!ended_early()) return "";
+  return "video '" + path_.string() + "' ended after " + std::to_string(frames_read_) + " of the " +
+         std::to_string(frame_count_hint_) + " frames its header announces (truncated or damaged)";
 }
 
 cv::Mat to_grey(const cv::Mat& frame) {

@@ -21,6 +21,15 @@ class VideoReader {
   int frames_read() const { return frames_read_; }
   // The container's frame count (may be an estimate, -1 if unknown).
   int frame_count_hint() const { return frame_count_hint_; }
+  // After read() returned false: true when the video ended clearly short of
+  // the frame count its container announces (more than 1 frame or 2% short),
+  // i.e. the file is truncated or damaged. FFmpeg reports a broken stream as
+  // an ordinary end, so this is the only sign of it. A file cut within its
+  // last 2% is not detected.
+  bool ended_early() const;
+  // "video 'v.avi' ended after 10 of the 20 frames its header announces
+  // (truncated or damaged)"; empty unless ended_early().
+  std::string early_end_message() const;
 
  private:
   std::filesystem::path path_;
@@ -28,6 +37,7 @@ class VideoReader {
   double fps_ = 25.0;
   cv::Size size_;
   int frames_read_ = 0, frame_count_hint_ = -1;
+  bool ended_ = false;
   cv::Mat first_;  // frame 0, read at open to learn the size
 };
 

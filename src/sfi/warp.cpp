@@ -6,14 +6,11 @@
 namespace face {
 namespace {
 
-constexpr float kGreyScale = 1.0f / 255.0f;
-
 // Calls sample(i, value) for each valid pixel and invalid(i) for the others.
 template <typename Valid, typename Invalid>
 int for_each_sample(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
                     Valid&& sample, Invalid&& invalid) {
-  if (maps.patch_count() != static_cast<int>(layout.patches.size()))
-    throw std::invalid_argument("patch maps were computed for another SFI layout");
+  check_warp_maps(layout, maps);
   const float max_u = static_cast<float>(frame.width - 1), max_v = static_cast<float>(frame.height - 1);
   int valid_count = 0;
   for (int p = 0; p < static_cast<int>(layout.patches.size()); ++p) {
@@ -40,31 +37,36 @@ int for_each_sample(const SfiLayout& layout, const PatchMaps& maps, const GreyVi
       const std::uint8_t* p1 = p0 + frame.stride;
       const float top = static_cast<float>(p0[0]) + fu * static_cast<float>(p0[1] - p0[0]);
       const float bottom = static_cast<float>(p1[0]) + fu * static_cast<float>(p1[1] - p1[0]);
-      sample(i, (top + fv * (bottom - top)) * kGreyScale);
+      sample(i, (top + fv * (bottom - top)) * kWarpGreyScale);
       ++valid_count;
     }
   }
   return valid_count;
 }
 
-void check_frame(const GreyView& frame) {
+}  // namespace
+
+void check_warp_maps(const SfiLayout& layout, const PatchMaps& maps) {
+  if (maps.patch_count() != static_cast<int>(layout.patches.size()))
+    throw std::invalid_argument("patch maps were computed for another SFI layout");
+}
+
+void check_warp_frame(const GreyView& frame) {
   if (!frame.data || frame.width < 2 || frame.height < 2 || frame.stride < frame.width)
     throw std::invalid_argument("the frame is empty or smaller than 2×2 pixels");
 }
 
-void check_size(std::size_t got, const SfiLayout& layout, const char* what) {
+void check_warp_buffer(std::size_t got, const SfiLayout& layout, const char* what) {
   if (got != static_cast<std::size_t>(layout.pixel_count()))
     throw std::invalid_argument(std::string(what) + " has " + std::to_string(got) + " entries; " +
                                 layout.name + " has " + std::to_string(layout.pixel_count()) + " pixels");
 }
 
-}  // namespace
-
 int warp_sfi(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
              std::span<float> x, std::span<std::uint8_t> valid) {
-  check_frame(frame);
-  check_size(x.size(), layout, "the SFI buffer");
-  check_size(valid.size(), layout, "the mask buffer");
+  check_warp_frame(frame);
+  check_warp_buffer(x.size(), layout, "the SFI buffer");
+  check_warp_buffer(valid.size(), layout, "the mask buffer");
   return for_each_sample(
       layout, maps, frame, [&](int i, float value) { x[i] = value; valid[i] = 1; },
       [&](int i) { x[i] = 0.0f; valid[i] = 0; });
@@ -72,10 +74,10 @@ int warp_sfi(const SfiLayout& layout, const PatchMaps& maps, const GreyView& fra
 
 int warp_residual(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
                   std::span<const float> x_ref, std::span<float> x, std::span<float> r) {
-  check_frame(frame);
-  check_size(x_ref.size(), layout, "the reference SFI");
-  check_size(x.size(), layout, "the SFI buffer");
-  check_size(r.size(), layout, "the residual buffer");
+  check_warp_frame(frame);
+  check_warp_buffer(x_ref.size(), layout, "the reference SFI");
+  check_warp_buffer(x.size(), layout, "the SFI buffer");
+  check_warp_buffer(r.size(), layout, "the residual buffer");
   return for_each_sample(
       layout, maps, frame, [&](int i, float value) { x[i] = value; r[i] = value - x_ref[i]; },
       [&](int i) { x[i] = 0.0f; r[i] = 0.0f; });

@@ -17,6 +17,9 @@
 
 namespace face {
 
+// Grey level g of the frame becomes g · kWarpGreyScale in the SFI.
+inline constexpr float kWarpGreyScale = 1.0f / 255.0f;
+
 // A read-only view of an 8-bit grey frame.
 struct GreyView {
   const std::uint8_t* data = nullptr;
@@ -33,5 +36,12 @@ int warp_sfi(const SfiLayout& layout, const PatchMaps& maps, const GreyView& fra
 // the sample (0 where invalid) for the reference update. Returns valid count.
 int warp_residual(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
                   std::span<const float> x_ref, std::span<float> x, std::span<float> r);
+
+// The argument checks every warp implementation (this scalar one and the SIMD
+// ones of sfi/warp_avx2.h) makes, so that all reject the same inputs; each
+// throws std::invalid_argument saying what is wrong.
+void check_warp_frame(const GreyView& frame);  // at least 2×2, stride ≥ width
+void check_warp_maps(const SfiLayout& layout, const PatchMaps& maps);
+void check_warp_buffer(std::size_t entries, const SfiLayout& layout, const char* what);
 
 }  // namespace face

@@ -15,3 +15,13 @@ target_compile_definitions(backend_test_support PRIVATE CCA_SHARED_DATA_DIR="${C
 cca_add_test(backend_device_test SOURCES backend_device_test.cpp LIBS backend_test_support)
 cca_add_test(backend_shader_test SOURCES backend_shader_test.cpp LIBS backend_test_support)
 cca_add_test(backend_tracking_test SOURCES backend_tracking_test.cpp LIBS backend_test_support)
+cca_add_test(backend_profile_test SOURCES backend_profile_test.cpp LIBS backend_test_support)
+
+# --profile FILE.json on the tools, run as a user would.
+if(TARGET cca-bench AND TARGET cca-track AND TARGET cca-synth)
+  cca_add_test(profile_cli_test SOURCES profile_cli_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
+  target_compile_definitions(profile_cli_test PRIVATE CCA_BENCH_EXE="$<TARGET_FILE:cca-bench>"
+    CCA_TRACK_EXE="$<TARGET_FILE:cca-track>" CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+  add_dependencies(profile_cli_test cca-bench cca-track cca-synth)
+endif()
+cca_add_test(backend_fault_test SOURCES backend_fault_test.cpp LIBS backend_test_support)

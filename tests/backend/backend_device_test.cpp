@@ -4,6 +4,7 @@
 #include "backend/cpu_backend.h"
 #include "backend_test_fixture.h"
 #include "face_scene.h"
+#include "scoped_env.h"
 #include "synthetic_face.h"
 #include "vk/error.h"
 #include "vk/testing.h"
@@ -15,22 +16,6 @@
 namespace face::testing {
 namespace {
 
-// Sets an environment variable for one scope.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    setenv(name, value, 1);
-  }
-  ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -100,6 +85,44 @@ class FailureTest : public VulkanBackendTest {
   cv::Mat frame_;
 };
 
+// After the tracker retrains a stream, the device must use its new G and x_ref
+// (and the other streams keep theirs): compared with a CPU backend given the
+// same faces.
+TEST_F(FailureTest, AReplacedStreamUsesItsNewModel) {
+  const auto backend = make_backend(test_layouts());
+  CpuBackend cpu(test_layouts());
+  const TrainedFace first = face();
+  cv::Mat dimmer;
+  frame_.convertTo(dimmer, -1, 0.7);  // new light: another x_ref, another G
+  const TrainedFace retrained =
+      synthetic_face(3, *test_layouts(), scene_.geometry(), scene_.camera(), b0_, dimmer, 2);
+  ASSERT_NE(retrained.reference[0], first.reference[0]);
+  for (int s = 0; s < 2; ++s) {
+    ASSERT_EQ(backend->add_stream(first), s);
+    cpu.add_stream(first);
+    backend->set_frame(s, frame_);
+    cpu.set_frame(s, frame_);
+  }
+  backend->replace_stream(1, retrained);
+  cpu.replace_stream(1, retrained);
+  EXPECT_EQ(backend->reference(1, SfiKind::kPose), retrained.reference[0]);
+  EXPECT_EQ(backend->reference(0, SfiKind::kPose), first.reference[0]);
+
+  State moved = b0_;
+  moved[kRy] += 3.0f;
+  PatchMaps maps;
+  patch_maps_at(scene_.geometry(), scene_.camera(), moved, (*test_layouts())[SfiKind::kPose], maps);
+  const std::vector<int> streams{0, 1};
+  const std::vector<const PatchMaps*> both{&maps, &maps};
+  std::vector<Eigen::VectorXf> on_device(2), on_cpu(2);
+  backend->solve(0, streams, both, on_device);
+  cpu.solve(0, streams, both, on_cpu);
+  for (int s = 0; s < 2; ++s)
+    EXPECT_LT((on_device[s] - on_cpu[s]).cwiseAbs().maxCoeff(), 1e-4) << "stream " << s;
+  EXPECT_GT((on_cpu[0] - on_cpu[1]).cwiseAbs().maxCoeff(), 1e-3) << "the two models must differ for this to test anything";
+  EXPECT_THROW(backend->replace_stream(2, retrained), std::out_of_range);
+}
+
 TEST_F(FailureTest, OutOfDeviceMemoryIsAClearErrorAndTheBackendStaysUsable) {
   const auto backend = make_backend(test_layouts());
   const TrainedFace trained = face();
@@ -154,12 +177,14 @@ TEST_F(FailureTest, ProfilesEveryShaderItRuns) {
   const PatchMaps* one = &maps;
   std::vector<Eigen::VectorXf> deltas(1);
   backend->solve(0, {&stream, 1}, {&one, 1}, deltas);
-  const auto times = backend->profile();
+  backend->end_profile_frame();
+  const auto times = backend->profile().shaders;
   ASSERT_EQ(times.size(), 2u);
   EXPECT_EQ(times[0].shader, "solve.comp");
   EXPECT_EQ(times[1].shader, "reduce.comp");
   for (const auto& t : times) {
     EXPECT_EQ(t.dispatches, 1u) << t.shader;
+    EXPECT_EQ(t.stage, 0) << t.shader;
     EXPECT_GT(t.total_ms, 0.0) << t.shader;
   }
 }

@@ -5,3 +5,10 @@ cca_add_test(tracker_test SOURCES tracker_test.cpp LIBS facetrack facesynth)
 cca_add_test(render_warp_test SOURCES render_warp_test.cpp LIBS facetrack facesynth)
 cca_add_test(init_json_test SOURCES init_json_test.cpp LIBS facetrack)
 cca_add_test(loss_recovery_test SOURCES loss_recovery_test.cpp LIBS facetrack facesynth)
+cca_add_test(warp_avx2_test SOURCES warp_avx2_test.cpp LIBS facetrack)
+cca_add_test(thread_pool_test SOURCES thread_pool_test.cpp LIBS facetrack)
+# The threaded/AVX2 CPU backend on many streams of synthetic trained faces
+# (tests/backend's synthetic_face, which needs no Vulkan).
+cca_add_test(cpu_backend_threads_test SOURCES cpu_backend_threads_test.cpp
+             ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
+target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)

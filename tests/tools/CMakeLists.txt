@@ -10,3 +10,13 @@ if(TARGET cca-track AND TARGET cca-synth AND TARGET cca-eval)
     CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>" CCA_EVAL_EXE="$<TARGET_FILE:cca-eval>")
   add_dependencies(cca_track_cli_test cca-track cca-synth cca-eval)
 endif()
+if(TARGET cca-track AND TARGET cca-synth)
+  # Bad videos (truncated, empty, changing size, colour, 16-bit) and Vulkan
+  # failures (no device, unknown device) as cca-track users meet them.
+  foreach(test video_input_test cca_track_vulkan_cli_test)
+    cca_add_test(${test} SOURCES ${test}.cpp LIBS facetrack)
+    target_compile_definitions(${test} PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
+      CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+    add_dependencies(${test} cca-track cca-synth)
+  endforeach()
+endif()

@@ -9,6 +9,7 @@ cca_add_test(vk_device_test SOURCES vk_device_test.cpp LIBS vkc_test_support)
 cca_add_test(vk_error_test SOURCES vk_error_test.cpp LIBS vkc_test_support)
 cca_add_test(vk_raii_test SOURCES vk_raii_test.cpp LIBS vkc_test_support)
 cca_add_test(vk_compute_test SOURCES vk_compute_test.cpp LIBS vkc_test_support)
+cca_add_test(vk_fault_injection_test SOURCES vk_fault_injection_test.cpp LIBS vkc_test_support)
 
 vkc_add_shader_header(vk_compute_test axpby_spv.h axpby_spv ${VK_TEST_SHADER_DIR}/axpby.comp
                       INCLUDE_DIRS ${VK_TEST_SHADER_DIR}

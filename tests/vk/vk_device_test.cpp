@@ -10,6 +10,8 @@
 #include "vk/physical_device.h"
 #include "vk_test_fixture.h"
 
+#include "../src/scoped_env.h"
+
 namespace {
 
 using vkc::DeviceInfo;
@@ -31,22 +33,7 @@ const std::vector<DeviceInfo> kFakeDevices = {
     fake(3, "Virtio-GPU Venus", VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU),
 };
 
-// Sets an environment variable for one scope.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    setenv(name, value, 1);
-  }
-  ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using face::testing::ScopedEnv;
 
 std::string error_of(const std::vector<DeviceInfo>& devices, const char* selector) {
   try {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <stdexcept>
 
@@ -41,7 +42,7 @@ std::uint64_t cpu_bytes_per_stream(const SfiLayouts& layouts, int variant) {
 std::unique_ptr<TrackingBackend> make_backend(const BenchSettings& s, std::shared_ptr<const SfiLayouts> layouts,
                                               VulkanBackend*& vulkan) {
   vulkan = nullptr;
-  if (s.backend == "cpu") return std::make_unique<CpuBackend>(std::move(layouts));
+  if (s.backend == "cpu") return std::make_unique<CpuBackend>(std::move(layouts), s.cpu);
   if (s.backend != "vulkan") throw std::invalid_argument("unknown backend '" + s.backend + "' (cpu or vulkan)");
   VulkanBackendOptions o;
   o.device = s.device;
@@ -67,7 +68,7 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
   r.backend = s.backend;
   r.streams = s.streams;
   r.frames = s.frames;
-  r.device = vulkan ? vulkan->device().describe() : "host CPU";
+  r.device = vulkan ? vulkan->device().describe() : tracker.backend().name();  // "cpu (avx2, 2 threads)"
 
   double training = 0;
   for (int i = 0; i < s.streams; ++i) {
@@ -88,6 +89,7 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
 
   std::vector<double> latency_ms;
   int lost = 0;
+  const std::clock_t cpu_start = std::clock();
   for (int call = kWarmup; call < kWarmup + s.frames; ++call) {
     std::fill(batch.begin(), batch.end(), frame_of(call));
     const auto start = Clock::now();
@@ -95,6 +97,7 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
     latency_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     for (const TrackedFrame& t : out) lost += !t.success;
   }
+  r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / s.frames;
   double total_ms = 0;
   for (double t : latency_ms) total_ms += t;
   r.tracked_frames_per_s = 1000.0 * s.streams * s.frames / total_ms;
@@ -110,17 +113,17 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
       for (int call = kWarmup + s.frames; call < kWarmup + s.frames + profiled; ++call) {
         std::fill(batch.begin(), batch.end(), frame_of(call));
         tracker.track(batch);
+        vulkan->end_profile_frame();
       }
       vulkan->set_profiling(false);
-      double device_ms = 0;
-      for (const auto& t : vulkan->profile()) {
-        device_ms += t.total_ms;
+      r.profile = vulkan->profile();
+      for (const vulkan::ShaderTimes& t : r.profile.shaders) {
         char line[96];
-        std::snprintf(line, sizeof line, "%s%s %.3f ms/frame", r.shader_times.empty() ? "" : ", ", t.shader.c_str(),
-                      t.total_ms / profiled);
+        std::snprintf(line, sizeof line, "%s%s/%d %.3f", r.shader_times.empty() ? "ms/frame: " : ", ",
+                      t.shader.c_str(), t.stage, t.median_ms);
         r.shader_times += line;
       }
-      r.device_ms_per_frame = device_ms / profiled;
+      r.device_ms_per_frame = r.profile.total_ms / profiled;
     }
     r.bytes_per_stream_device = vulkan->device_bytes_per_stream();
     r.bytes_per_stream_host = vulkan->host_bytes_per_stream();

@@ -3,6 +3,8 @@
 // synthetic sequence, each trained on its own (own state, x_ref and G),
 // advanced together by MultiTracker::track on one backend, every call timed.
 
+#include "backend/cpu_backend_options.h"
+#include "backend/vulkan/shader_profile.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "track/tracker_options.h"
@@ -28,7 +30,8 @@ struct BenchSettings {
   int frames = 50;          // track() calls, each one frame of every stream
   TrackerOptions tracker;
   std::string device;       // Vulkan device selector
-  bool profile = true;      // Vulkan: device_ms_per_frame from timestamps on 10 extra, untimed frames
+  CpuBackendOptions cpu;    // CPU backend: threads and AVX2 or scalar
+  bool profile = true;      // Vulkan: device time per frame from timestamps on 10 extra, untimed frames
   std::uint32_t workgroup_size = 0, blocks = 0;
   std::string frame_layout = "auto";
 };
@@ -44,7 +47,11 @@ struct BenchResult {
   std::uint64_t bytes_per_stream_host = 0, bytes_per_stream_device = 0;
   double training_s_per_stream = 0;
   double lost_fraction = 0;  // of tracked frames marked lost (a sanity check, not a speed)
-  std::string shader_times;  // "solve.comp 12.3 ms, ..." when profiled
+  // Process CPU time (every thread, lavapipe's included) per timed frame: on
+  // a loaded machine a steadier measure of the work than wall time.
+  double cpu_ms_per_frame = 0;
+  std::string shader_times;  // "solve.comp 12.3 ms, ..." (medians per frame) when profiled
+  vulkan::ProfileReport profile;  // per shader and stage, over the profiled frames
 };
 
 BenchResult run_bench(const BenchSequence& sequence, const BenchSettings& settings);

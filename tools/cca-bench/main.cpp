@@ -1,15 +1,16 @@
 // cca-bench: tracked frames per second of the multi-stream tracker, CPU and
 // Vulkan backends side by side, for several stream counts (--streams
-// 1,8,64,256). Every stream tracks the same pre-decoded synthetic sequence
-// but is trained on its own (own state, x_ref and G). Timing covers
+// 1,8,64,256). Every stream tracks the same pre-decoded sequence (synthetic,
+// or --video) but is trained on its own (own state, x_ref and G). Timing covers
 // MultiTracker::track only; training is reported per stream. A benchmark,
 // not a test: nothing here fails on a slow machine. On lavapipe the device
 // work runs on LP_NUM_THREADS threads (1 = per core); say which you used.
 #include "bench_run.h"
+#include "bench_sequence.h"
+#include "common/shader_profile_output.h"
 #include "common/tool_main.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
-#include "synth/sequence.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 namespace {
 
@@ -28,10 +30,33 @@ struct Arguments {
   std::string backend = "all";
   int frames = 50;
   int sequence_frames = 50;
+  std::string video, init;  // --video PATH --init INIT.json|auto instead of the synthetic sequence
   bool json = false;
   std::string model;
+  std::string profile_json;  // --profile FILE.json
+  bool no_profile = false;
+  // CPU backend configurations, each run in turn (e.g. --threads 1,2 --cpu-simd off,on).
+  std::vector<int> cpu_threads = {0};
+  std::vector<std::string> cpu_simd = {"auto"};
   BenchSettings settings;
 };
+
+// One run per backend, and for the CPU one per (SIMD, threads) pair asked for.
+std::vector<BenchSettings> runs_of(const std::string& backend, const Arguments& args) {
+  BenchSettings base = args.settings;
+  base.backend = backend;
+  if (backend != "cpu") return {base};
+  std::vector<BenchSettings> out;
+  for (const std::string& simd : args.cpu_simd)
+    for (int threads : args.cpu_threads) {
+      BenchSettings s = base;
+      s.cpu.simd = face::parse_cpu_simd(simd);
+      s.cpu.threads = threads;
+      s.cpu.Check();
+      out.push_back(s);
+    }
+  return out;
+}
 
 std::string lp_threads() {
   const char* env = std::getenv("LP_NUM_THREADS");
@@ -49,7 +74,9 @@ void print_row(const BenchResult& r) {
               static_cast<double>(r.bytes_per_stream_host) / 1024.0,
               static_cast<double>(r.bytes_per_stream_device) / 1024.0, r.training_s_per_stream,
               100.0 * r.lost_fraction);
-  if (!r.shader_times.empty()) std::printf("        %s\n", r.shader_times.c_str());
+  std::printf("        CPU %.2f ms/frame (%.0f frames per CPU-second)%s%s\n", r.cpu_ms_per_frame,
+              r.cpu_ms_per_frame > 0 ? 1000.0 * r.streams / r.cpu_ms_per_frame : 0.0,
+              r.shader_times.empty() ? "" : "; device ", r.shader_times.c_str());
   std::fflush(stdout);
 }
 
@@ -62,6 +89,7 @@ nlohmann::json to_json(const BenchResult& r, const Arguments& args) {
           {"latency_ms_p95", r.latency_ms_p95},
           {"host_ms_per_frame", r.host_ms_per_frame},
           {"device_ms_per_frame", r.device_ms_per_frame},
+          {"cpu_ms_per_frame", r.cpu_ms_per_frame},
           {"bytes_per_stream_host", r.bytes_per_stream_host},
           {"bytes_per_stream_device", r.bytes_per_stream_device},
           {"training_s_per_stream", r.training_s_per_stream},
@@ -72,55 +100,56 @@ nlohmann::json to_json(const BenchResult& r, const Arguments& args) {
           {"lp_num_threads", lp_threads()}};
 }
 
-// The synthetic sequence, decoded to grey once, in memory.
-face::tools::BenchSequence make_sequence(const face::CandideModel& model, int frames,
-                                         std::unique_ptr<face::synth::SyntheticSequence>& keep) {
-  face::synth::SynthOptions options;
-  options.trajectory.frames = frames + 1;
-  options.out_dir = "(in memory)";  // required by the options, never written
-  keep = std::make_unique<face::synth::SyntheticSequence>(model, options);
-  face::tools::BenchSequence seq;
-  seq.geometry = &keep->scene().geometry();
-  seq.camera = keep->scene().camera();
-  seq.first_state = keep->state(0);
-  for (int f = 0; f <= frames; ++f) {
-    cv::Mat grey;
-    cv::cvtColor(keep->frame(f).bgr, grey, cv::COLOR_BGR2GRAY);
-    seq.greys.push_back(grey);
-  }
-  return seq;
-}
-
 int run(Arguments& args) {
   std::vector<std::string> backends;
   if (args.backend == "all" || args.backend == "cpu") backends.push_back("cpu");
   if (args.backend == "all" || args.backend == "vulkan") backends.push_back("vulkan");
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
-  std::unique_ptr<face::synth::SyntheticSequence> sequence;
-  const face::tools::BenchSequence seq = make_sequence(model, args.sequence_frames, sequence);
+  if (!args.profile_json.empty() && args.backend == "cpu")
+    throw std::runtime_error("--profile needs the Vulkan backend (it reads device timestamps); use --backend vulkan "
+                             "or all (the frames/s column times the CPU backend)");
+  args.settings.profile = !args.no_profile;
+  if (args.video.empty() != args.init.empty()) throw std::runtime_error("--video and --init go together");
+  const face::tools::LoadedSequence loaded =
+      args.video.empty() ? face::tools::synthetic_sequence(model, args.sequence_frames)
+                         : face::tools::video_sequence(model, args.video, args.init, args.sequence_frames);
+  const face::tools::BenchSequence& seq = loaded.frames;
   if (!args.json) {
-    std::printf("cca-bench: variant %d, %d iterations per stage, %d timed frames per stream, LP_NUM_THREADS=%s\n",
+    std::printf("cca-bench: %s", loaded.description.c_str());
+    if (loaded.decode_ms_per_frame > 0)
+      std::printf("; decoding + grey conversion %.2f ms/frame (not in the timings below)", loaded.decode_ms_per_frame);
+    std::printf("\ncca-bench: variant %d, %d iterations per stage, %d timed frames per stream, LP_NUM_THREADS=%s\n",
                 args.settings.tracker.variant, args.settings.tracker.iterations, args.frames, lp_threads().c_str());
     print_table_header();
   }
-  nlohmann::json records = nlohmann::json::array();
-  std::string device_shown;
+  nlohmann::json records = nlohmann::json::array(), profiles = nlohmann::json::array();
+  std::vector<BenchSettings> runs;
+  for (const std::string& backend : backends)
+    for (const BenchSettings& s : runs_of(backend, args)) runs.push_back(s);
+  std::string device_shown, cpu_shown;
   for (int streams : args.streams) {
-    for (const std::string& backend : backends) {
-      BenchSettings s = args.settings;
-      s.backend = backend;
+    for (BenchSettings s : runs) {
+      const std::string& backend = s.backend;
       s.streams = streams;
       s.frames = args.frames;
       const BenchResult r = face::tools::run_bench(seq, s);
+      if (!args.profile_json.empty() && backend == "vulkan") {
+        profiles.push_back(face::tools::profile_record(r.profile, r.device, streams));
+        face::tools::print_profile_table(std::cerr, r.profile, face::tools::profile_title("cca-bench", streams));
+      }
       if (args.json) {
         records.push_back(to_json(r, args));
+        records.back()["sequence"] = loaded.description;
+        records.back()["decode_ms_per_frame"] = loaded.decode_ms_per_frame;
         continue;
       }
       if (backend == "vulkan" && device_shown != r.device) std::printf("vulkan device: %s\n", (device_shown = r.device).c_str());
+      if (backend == "cpu" && cpu_shown != r.device) std::printf("%s\n", (cpu_shown = r.device).c_str());
       print_row(r);
     }
   }
   if (args.json) std::cout << records.dump(2) << "\n";
+  if (!args.profile_json.empty()) face::tools::write_profile_json(args.profile_json, "cca-bench", profiles);
   return 0;
 }
 
@@ -135,17 +164,28 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cpu", "vulkan", "all"}));
   app.add_option("--frames", args.frames, "timed frames per stream (after 2 untimed)")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--sequence-frames", args.sequence_frames, "length of the synthetic sequence (looped)")
+  app.add_option("--sequence-frames", args.sequence_frames, "frames of the sequence, looped: the synthetic one's length, or how many of --video to decode")
       ->capture_default_str()->check(CLI::Range(1, 10000));
+  app.add_option("--video", args.video, "track the first --sequence-frames frames of this video instead (decoded "
+                                        "once; decoding is timed apart)");
+  app.add_option("--init", args.init, "with --video: its INIT.json, or auto (detect the face in frame 0)");
   app.add_flag("--json", args.json, "one JSON record per (backend, streams) instead of the table");
   app.add_option("--device", args.settings.device, "Vulkan device index or name substring (default: $CCA_VK_DEVICE, then the best)");
   app.add_option("--variant", args.settings.tracker.variant, "1, 2 or 3 SFIs")->capture_default_str()
       ->check(CLI::IsMember({1, 2, 3}));
   app.add_option("--iterations", args.settings.tracker.iterations, "iterations per stage and frame")->capture_default_str();
+  app.add_option("--threads", args.cpu_threads,
+                 "CPU backend: worker threads per call, a list to compare (0: one per core, 1: no pool)")
+      ->delimiter(',')->capture_default_str()->check(CLI::Range(0, 256));
+  app.add_option("--cpu-simd", args.cpu_simd,
+                 "CPU backend: auto, on (AVX2, fails without it) or off (scalar reference), a list to compare; "
+                 "auto follows $CCA_CPU_SIMD")
+      ->delimiter(',')->capture_default_str()->check(CLI::IsMember({"auto", "on", "off"}));
   app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
-  app.add_flag("--profile,!--no-profile", args.settings.profile,
-               "Vulkan: device ms per frame and per shader, from timestamps on 10 extra untimed frames")
-      ->capture_default_str();
+  // Timestamps run on 10 extra, untimed frames (they slow lavapipe down), for the dev ms/f column and --profile.
+  auto* no_profile =
+      app.add_flag("--no-profile", args.no_profile, "Vulkan: skip the 10 timestamped frames (no dev ms/f)");
+  face::tools::add_profile_option(app, args.profile_json)->excludes(no_profile);
   app.add_option("--workgroup-size", args.settings.workgroup_size, "Vulkan tuning: invocations per workgroup (0: auto)");
   app.add_option("--blocks", args.settings.blocks, "Vulkan tuning: workgroups per stream and pass (0: auto)");
   app.add_option("--frame-layout", args.settings.frame_layout, "Vulkan tuning: frames as auto, bytes, pairs or quads")

@@ -2,7 +2,9 @@
 // tracker on one or more videos, advanced together on one backend.
 #include "backend_choice.h"
 #include "common/progress.h"
+#include "common/shader_profile_output.h"
 #include "common/tool_main.h"
+#include "initial_face.h"
 #include "io/atomic_file.h"
 #include "io/init_json.h"
 #include "io/track_csv.h"
@@ -15,13 +17,17 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace {
 
 struct Arguments {
   std::vector<std::string> videos, inits, outs, overlays;
   std::string model, backend = "auto", device;
+  std::string detector = "auto";  // for --init auto and --relocate
+  bool relocate = true;           // look for a lost face with the detector
   int max_frames = 0;  // 0 = the whole video
+  std::string profile_json;  // --profile FILE.json: device time per shader, stage and frame
   face::TrackerOptions tracker;
 };
 
@@ -34,6 +40,8 @@ struct Stream {
   cv::Mat frame, grey;
   bool ended = false;
   int frames = 0;
+  int lost = 0;  // frames with success = 0
+  int relocated = 0, retrained = 0;
 };
 
 face::TrackRow row_of(int frame, double fps, const face::TrackedFrame& t, const face::MultiTracker& tracker, int s) {
@@ -54,9 +62,6 @@ void check_counts(const Arguments& args) {
   if (args.outs.size() != n) throw std::runtime_error("give one --out for every video (" + std::to_string(n) + ")");
   if (!args.overlays.empty() && args.overlays.size() != n)
     throw std::runtime_error("give one --overlay for every video, or none");
-  for (const auto& init : args.inits)
-    if (init == "auto")
-      throw std::runtime_error("--init auto needs the face detector, which this build does not have; give an INIT.json");
 }
 
 int run(const Arguments& args) {
@@ -65,13 +70,13 @@ int run(const Arguments& args) {
   const auto layouts = face::SfiLayouts::build(model);
   std::vector<Stream> streams(args.videos.size());
   std::vector<face::InitialFace> inits;
+  face::tools::InitialFaces initial_faces(model, args.detector);
   for (size_t s = 0; s < streams.size(); ++s) {
     Stream& st = streams[s];
     st.name = args.videos[s];
-    const face::InitSpec spec = face::read_init_json(args.inits.size() == 1 ? args.inits[0] : args.inits[s]);
     st.video = std::make_unique<face::VideoReader>(args.videos[s]);
     if (!st.video->read(st.frame)) throw std::runtime_error("video '" + st.name + "' has no frame");
-    inits.push_back(face::resolve_init(spec, model, st.frame.size()));
+    inits.push_back(initial_faces.resolve(args.inits.size() == 1 ? args.inits[0] : args.inits[s], st.frame, st.name));
     // Outputs are opened before training so that an unwritable path fails fast.
     st.csv = std::make_unique<face::AtomicTextFile>(args.outs[s]);
     st.csv->stream() << face::track_csv_header(model.vertex_count()) << "\n";
@@ -85,16 +90,24 @@ int run(const Arguments& args) {
     const face::FaceGeometry geometry(model, inits[s].shape_units);
     tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
   }
+  if (args.relocate)
+    tracker.set_relocator([&](int s, const cv::Mat& grey) { return initial_faces.relocate(grey, inits[s]); });
   std::cerr << "cca-track: backend " << tracker.backend().name() << ", variant " << args.tracker.variant << ", "
             << streams.size() << (streams.size() == 1 ? " stream" : " streams") << ", trained in "
             << static_cast<int>(tracker.training_seconds(0) * 1000) << " ms";
   if (streams.size() == 1 && inits[0].fit_rms_px > 0) std::cerr << ", initial fit rms " << inits[0].fit_rms_px << " px";
   std::cerr << "\n";
 
+  std::optional<face::tools::RunProfile> profile;
+  if (!args.profile_json.empty()) profile.emplace(args.profile_json, "cca-track", tracker.backend());
+
   auto emit = [&](size_t s, const face::TrackedFrame& t) {
     Stream& st = streams[s];
     const face::TrackRow row = row_of(st.frames, st.video->fps(), t, tracker, static_cast<int>(s));
     face::write_track_row(st.csv->stream(), row);
+    st.lost += !t.success;
+    st.relocated += t.relocated;
+    st.retrained += t.retrained;
     if (st.overlay) {
       face::synth::draw_tracked_mesh(st.frame, row, model.triangles);
       st.overlay->write(st.frame);
@@ -122,15 +135,18 @@ int run(const Arguments& args) {
     }
     if (!any) break;
     const std::vector<face::TrackedFrame> results = tracker.track(greys);
+    if (profile) profile->frame_done();
     for (size_t s = 0; s < streams.size(); ++s)
       if (!streams[s].ended) emit(s, results[s]);
     progress.update(index + 1);
   }
   progress.finish();
+  if (profile) profile->finish(static_cast<int>(streams.size()));
   for (Stream& st : streams) {
     if (st.overlay) st.overlay->commit();
     st.csv->commit();
-    std::cerr << "cca-track: " << st.frames << " frames of " << st.name << " written\n";
+    std::cerr << "cca-track: " << st.frames << " frames of " << st.name << " written, " << st.lost << " lost, " << st.relocated
+              << " restarted from the detector, " << st.retrained << " retrained\n";
   }
   return 0;
 }
@@ -143,8 +159,12 @@ int main(int argc, char** argv) {
                "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several videos are "
                "tracked together (one --init, or one per video; one --out per video). Formats: see CONTRACT.md."};
   app.add_option("VIDEO", args.videos, "the video(s) to track")->required();
-  app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points)")
+  app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points), "
+                                       "or auto: detect the face in frame 0 and fit the model to it")
       ->required();
+  app.add_option("--detector", args.detector, "face detector for --init auto: dlib (68 landmarks), haar (box only), "
+                                              "or auto (dlib when built in and installed)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "dlib", "haar"}));
   app.add_option("--out", args.outs, "TRACK.csv to write per video (written whole or not at all)")->required();
   app.add_option("--overlay", args.overlays, "also write each video with the mesh drawn on it");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 stabilized face images (paper section 4)")
@@ -158,6 +178,10 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
+  app.add_flag("--relocate,!--no-relocate", args.relocate,
+               "after losing the face, look for it with the detector (and retrain when it has changed); "
+               "default on, off = wait for it where it was last seen");
+  face::tools::add_profile_option(app, args.profile_json);
   app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });
 }

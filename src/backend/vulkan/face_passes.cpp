@@ -83,19 +83,27 @@ const float* BackendState::run_pass(const PassRequest& r) {
           ? &pipelines.get({Kernel::kReduce, shape.pixels, shape.patches, shape.params, out_vec4, bias, false})
           : nullptr;
   const shaders::FacePush push{slots, blocks, r.alpha, 0u};
+  const std::string& sfi = streams.layouts()[shape.sfi].name;
+  // What a capture tool or a validation message shows for the dispatch.
+  const std::string region = " · stage " + std::to_string(r.stage) + " (" + sfi + ") · " + std::to_string(slots) +
+                             (slots == 1 ? " stream" : " streams");
   context.run(shaders::kernel_name(r.kernel), [&](vkc::CommandBuffer& cmd) {
     profile.begin(cmd);
     cmd.bind_descriptor_set(pipelines.layout(), set);
     cmd.push_constants(pipelines.layout(), push);
     cmd.bind_pipeline(pass);
-    profile.before(cmd, r.kernel);
-    cmd.dispatch(blocks, slots);
-    profile.after(cmd);
+    {
+      const vkc::ScopedLabel label(cmd, shaders::kernel_name(r.kernel) + region);
+      profile.before(cmd, r.kernel, r.stage, sfi);
+      cmd.dispatch(blocks, slots);
+      profile.after(cmd);
+    }
     if (reduce) {
       cmd.buffer_barrier(call.partials.buffer(), vkc::kComputeWrite, vkc::kComputeRead,
                          "every block's partial sums before the reduce pass adds them");
       cmd.bind_pipeline(*reduce);
-      profile.before(cmd, Kernel::kReduce);
+      const vkc::ScopedLabel label(cmd, shaders::kernel_name(Kernel::kReduce) + region);
+      profile.before(cmd, Kernel::kReduce, r.stage, sfi);
       cmd.dispatch(vkc::group_count(VkDeviceSize(slots) * out_vec4, pipelines.workgroup_size()));
       profile.after(cmd);
     }

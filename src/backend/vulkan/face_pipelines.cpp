@@ -57,7 +57,8 @@ const vkc::ComputePipeline& FacePipelines::get(const PipelineKey& key) {
                                                                     : FACE_FRAMES_BYTES),
       vkc::SpecConstant::boolean(FACE_SPEC_ADD_BIAS, key.add_bias),
       vkc::SpecConstant::boolean(FACE_SPEC_SINGLE_BLOCK, key.single_block)};
-  const std::string name = std::string(shaders::kernel_name(key.kernel)) + " n=" + std::to_string(key.pixel_count) +
+  const std::string name = std::string(shaders::kernel_name(key.kernel)) +
+                           " pipeline n=" + std::to_string(key.pixel_count) +
                            " p=" + std::to_string(key.param_count) + (key.single_block ? " single" : "");
   auto pipeline = std::make_unique<vkc::ComputePipeline>(device_, layout_, modules_[static_cast<int>(key.kernel)],
                                                          constants, name);

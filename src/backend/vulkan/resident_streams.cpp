@@ -65,7 +65,7 @@ ResidentStreams::ResidentStreams(VulkanContext& context, std::shared_ptr<const S
   for (int k = 0; k < kSfiKindCount; ++k) {
     const SfiLayout& layout = layouts_->layout[k];
     check_layout_fits(layout);
-    pixels_.emplace_back(vkc::kUniformTexelBuffer, vkc::MemoryKind::kDeviceLocal, "pixel words of " + layout.name);
+    pixels_.emplace_back(vkc::kUniformTexelBuffer, vkc::MemoryKind::kDeviceLocal, layout.name + " pixel words");
     words.push_back(pixel_words(layout));
     pixels_.back().reserve(context_, words.back().size() * sizeof(std::uint32_t), false);
   }
@@ -88,11 +88,12 @@ void ResidentStreams::define_stages(const TrainedFace& face) {
     const StageShape shape{stage.sfi, params, shaders::model_texels(params), (params + 3) / 4,
                            static_cast<std::uint32_t>(layout.pixel_count()),
                            static_cast<std::uint32_t>(layout.patches.size())};
-    const std::string index = std::to_string(stages_.size());
+    // Streams share these buffers (stream s from texel s · pixels · texels): the name says what, not whose.
+    const std::string stage_name = "stage " + std::to_string(stages_.size()) + " (" + layout.name + ")";
     stages_.push_back(shape);
     model_.emplace_back(vkc::kUniformTexelBuffer | vkc::kStorageTexelBuffer, vkc::MemoryKind::kDeviceLocal,
-                        "model rows of stage " + index);
-    bias_.emplace_back(vkc::kUniformTexelBuffer, vkc::MemoryKind::kDeviceLocal, "bias of stage " + index);
+                        stage_name + " G and x_ref, all streams");
+    bias_.emplace_back(vkc::kUniformTexelBuffer, vkc::MemoryKind::kDeviceLocal, stage_name + " bias, all streams");
   }
 }
 
@@ -115,7 +116,19 @@ void ResidentStreams::check_matches(const TrainedFace& face) const {
 int ResidentStreams::add_stream(const TrainedFace& face) {
   if (stages_.empty()) define_stages(face);
   check_matches(face);
-  const auto s = static_cast<VkDeviceSize>(streams_);
+  upload(streams_, face, true);
+  return streams_++;
+}
+
+void ResidentStreams::replace_stream(int stream, const TrainedFace& face) {
+  if (stream < 0 || stream >= streams_)
+    throw std::out_of_range("no stream " + std::to_string(stream) + " in the Vulkan backend");
+  check_matches(face);
+  upload(stream, face, false);
+}
+
+void ResidentStreams::upload(int stream, const TrainedFace& face, bool grow) {
+  const auto s = static_cast<VkDeviceSize>(stream);
   std::vector<std::vector<float>> rows;
   std::vector<std::vector<float>> biases;
   std::vector<VulkanContext::Upload> uploads;
@@ -125,15 +138,16 @@ int ResidentStreams::add_stream(const TrainedFace& face) {
     const StageShape& shape = stages_[k];
     const VkDeviceSize model_bytes = VkDeviceSize(shape.pixels) * shape.texels * kTexel;
     const VkDeviceSize bias_bytes = VkDeviceSize(shape.out_vec4) * kTexel;
-    model_[k].reserve(context_, (s + 1) * model_bytes, true);
-    bias_[k].reserve(context_, (s + 1) * bias_bytes, true);
+    if (grow) {
+      model_[k].reserve(context_, (s + 1) * model_bytes, true);
+      bias_[k].reserve(context_, (s + 1) * bias_bytes, true);
+    }
     rows.push_back(model_rows(shape, face.stages[k].regression.G, face.reference[static_cast<int>(shape.sfi)]));
     uploads.push_back({&model_[k].buffer(), s * model_bytes, bytes_of(rows.back())});
     biases.push_back(padded_bias(shape, face.stages[k].regression));
     uploads.push_back({&bias_[k].buffer(), s * bias_bytes, bytes_of(biases.back())});
   }
   context_.upload(uploads);
-  return streams_++;
 }
 
 int ResidentStreams::stage_of(SfiKind sfi) const {

@@ -30,6 +30,8 @@ class ResidentStreams {
 
   // Uploads the stream's model rows and bias; returns its index.
   int add_stream(const TrainedFace& face);
+  // Uploads a retrained stream's G, x_ref and bias over its old ones.
+  void replace_stream(int stream, const TrainedFace& face);
   int stream_count() const { return streams_; }
 
   const SfiLayouts& layouts() const { return *layouts_; }
@@ -49,6 +51,8 @@ class ResidentStreams {
  private:
   void define_stages(const TrainedFace& face);
   void check_matches(const TrainedFace& face) const;
+  // Writes `face`'s rows into stream slot `stream`, growing the buffers first if `grow`.
+  void upload(int stream, const TrainedFace& face, bool grow);
 
   VulkanContext& context_;
   std::shared_ptr<const SfiLayouts> layouts_;

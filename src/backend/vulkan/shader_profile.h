@@ -1,26 +1,41 @@
 #pragma once
-// Per-shader device time from timestamp queries written around each
-// dispatch of a call, summed until reset (for --profile). Everything is a
-// no-op while profiling is off or when the queue has no timestamps. On
+// Device time per dispatch kind (a shader in one tracker stage) and per
+// frame, from timestamp queries written around each dispatch of a call.
+// A frame is what the caller says it is (end_frame(); the tools call it
+// after each MultiTracker::track, one frame of every stream). Everything is
+// a no-op while profiling is off or when the queue has no timestamps. On
 // lavapipe the timestamps cost about 50 µs per call, so time throughput with
-// profiling off and switch it on for a few calls to see where the time goes.
+// profiling off and switch it on for a few frames to see where the time goes.
 
 #include "face_shaders.h"
 #include "vk/command_buffer.h"
 #include "vk/query_pool.h"
 
-#include <array>
+#include <compare>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace face::vulkan {
 
-struct ShaderTime {
+// One dispatch kind over the frames it ran in.
+struct ShaderTimes {
   std::string shader;  // "solve.comp", ...
-  std::uint64_t dispatches = 0;
-  double total_ms = 0;
+  int stage = 0;       // the tracker stage whose descriptor set it used
+  std::string sfi;     // the SFI that stage samples, "SFI_1", ...
+  std::uint64_t dispatches = 0;  // over all frames
+  int frames = 0;                // frames it ran in (every frame, in a tracker)
+  // Device ms per frame: the sum over the frame's dispatches of this kind.
+  double min_ms = 0, median_ms = 0, max_ms = 0, total_ms = 0;
+};
+
+struct ProfileReport {
+  int frames = 0;  // end_frame() calls since the last reset
+  std::vector<ShaderTimes> shaders;  // in kernel order, then by stage
+  // All dispatches of a frame together.
+  double frame_min_ms = 0, frame_median_ms = 0, frame_max_ms = 0, total_ms = 0;
 };
 
 class ShaderProfile {
@@ -30,21 +45,40 @@ class ShaderProfile {
   void set_enabled(bool enabled);
   bool active() const { return enabled_ && pool_.has_value(); }
   void begin(vkc::CommandBuffer& cmd);  // resets the queries at the start of a call
-  void before(vkc::CommandBuffer& cmd, shaders::Kernel kernel);
+  void before(vkc::CommandBuffer& cmd, shaders::Kernel kernel, int stage, const std::string& sfi);
   void after(vkc::CommandBuffer& cmd);
-  void collect();  // after the call's fence: adds its timestamps to the totals
+  void collect();    // after the call's fence: adds its timestamps to the current frame
+  void end_frame();  // closes the current frame (a frame without dispatches still counts)
 
-  std::vector<ShaderTime> totals() const;  // shaders that ran, in kernel order
-  double total_ms() const;
+  ProfileReport report() const;
   void reset();
 
  private:
+  struct Key {
+    shaders::Kernel kernel;
+    int stage;
+    auto operator<=>(const Key&) const = default;
+  };
+  struct Pending {
+    Key key;
+    std::string sfi;
+  };
+  struct Series {
+    std::string sfi;
+    std::uint64_t dispatches = 0;          // in closed frames
+    std::uint64_t current_dispatches = 0;  // in the frame still open
+    double current_ms = 0;
+    std::vector<double> frame_ms;
+  };
+
   static constexpr std::uint32_t kMaxDispatches = 8;
   const vkc::Device& device_;
   bool enabled_ = false;
   std::optional<vkc::TimestampQueryPool> pool_;  // made when first enabled; none without timestamps
-  std::vector<shaders::Kernel> pending_;
-  std::array<ShaderTime, shaders::kKernelCount> totals_{};
+  std::vector<Pending> pending_;
+  std::map<Key, Series> series_;
+  std::vector<double> frame_ms_;  // all dispatches of each closed frame
+  double current_frame_ms_ = 0;
 };
 
 }  // namespace face::vulkan

@@ -96,6 +96,8 @@ int VulkanBackend::add_stream(const TrainedFace& face) {
   return index;
 }
 
+void VulkanBackend::replace_stream(int stream, const TrainedFace& face) { state_->streams.replace_stream(stream, face); }
+
 void VulkanBackend::set_frame(int stream, const cv::Mat& grey) {
   if (stream < 0 || stream >= state_->streams.stream_count())
     throw std::out_of_range("no stream " + std::to_string(stream) + " in the Vulkan backend");
@@ -159,10 +161,10 @@ std::uint64_t VulkanBackend::validation_message_count() const { return state_->c
 std::uint32_t VulkanBackend::workgroup_size() const { return state_->pipelines.workgroup_size(); }
 FrameLayout VulkanBackend::frame_layout() const { return state_->pipelines.frame_layout(); }
 
-
-std::vector<vulkan::ShaderTime> VulkanBackend::profile() const { return state_->profile.totals(); }
+vulkan::ProfileReport VulkanBackend::profile() const { return state_->profile.report(); }
 void VulkanBackend::reset_profile() { state_->profile.reset(); }
 void VulkanBackend::set_profiling(bool on) { state_->profile.set_enabled(on); }
+void VulkanBackend::end_profile_frame() { state_->profile.end_frame(); }
 
 std::uint64_t VulkanBackend::device_bytes_per_stream() const {
   const int n = state_->streams.stream_count();

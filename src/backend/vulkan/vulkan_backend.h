@@ -42,6 +42,7 @@ class VulkanBackend final : public TrackingBackend {
 
   std::string name() const override { return "vulkan"; }
   int add_stream(const TrainedFace& face) override;
+  void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
   void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
              std::span<Eigen::VectorXf> deltas) override;
@@ -61,11 +62,14 @@ class VulkanBackend final : public TrackingBackend {
   std::uint32_t workgroup_size() const;
   FrameLayout frame_layout() const;
 
-  // Device time per shader since construction or reset_profile(), while
-  // profiling is on (options.profile, set_profiling); empty otherwise.
-  std::vector<vulkan::ShaderTime> profile() const;
+  // Device time per shader, stage and frame since construction or
+  // reset_profile(), while profiling is on (options.profile,
+  // set_profiling); empty otherwise. The caller closes each frame with
+  // end_profile_frame() (the tools: after each MultiTracker::track).
+  vulkan::ProfileReport profile() const;
   void reset_profile();
   void set_profiling(bool on);
+  void end_profile_frame();
   // Memory per stream: on the device (G, bias, x_ref, frame) and kept on the host.
   std::uint64_t device_bytes_per_stream() const;
   std::uint64_t host_bytes_per_stream() const;

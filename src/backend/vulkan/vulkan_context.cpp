@@ -17,6 +17,7 @@ vkc::InstanceOptions instance_options(const VulkanBackendOptions& options) {
   out.synchronization_validation = options.validation && options.synchronization_validation;
   out.on_message = options.on_validation_message;
   out.log = options.log;
+  out.on_object_name = options.on_object_name;
   return out;
 }
 

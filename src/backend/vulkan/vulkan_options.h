@@ -36,8 +36,11 @@ struct VulkanBackendOptions {
   std::function<void(const vkc::ValidationMessage&)> on_validation_message;
   // Where the device choice and tuning are reported; stderr when empty.
   vkc::LogSink log;
-  // Timestamps around each dispatch, summed per shader (profile()); they
-  // slow lavapipe down, see shader_profile.h.
+  // Sees the debug-utils name of every object the backend creates (tests
+  // check that all are named); never called without VK_EXT_debug_utils.
+  vkc::NameObserver on_object_name;
+  // Timestamps around each dispatch, per shader and stage and frame
+  // (profile()); they slow lavapipe down, see shader_profile.h.
   bool profile = false;
   // A wait for the device longer than this is an error (device lost or hung), never a hang.
   std::chrono::nanoseconds fence_timeout = std::chrono::seconds(20);

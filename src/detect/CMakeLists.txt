@@ -1,0 +1,22 @@
+# Face detection for --init auto and re-initialization: a detector interface,
+# the dlib HOG detector + 68-landmark shape predictor (only when dlib is found,
+# see CCA_WITH_DLIB), the OpenCV Haar cascade (box only), and the function that
+# turns a detection into the tracker's InitialFace.
+add_library(facedetect STATIC
+  auto_init.cpp
+  box_pose.cpp
+  detector_choice.cpp
+  detector_files.cpp
+  haar_detector.cpp
+)
+target_include_directories(facedetect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(facedetect PUBLIC facetrack PRIVATE cca_warnings)
+if(dlib_FOUND)
+  target_sources(facedetect PRIVATE dlib_detector.cpp)
+  # Imported targets' include folders are SYSTEM: dlib's headers do not trip -Werror.
+  target_link_libraries(facedetect PRIVATE dlib::dlib)
+  target_compile_definitions(facedetect PUBLIC CCA_HAVE_DLIB=1)
+  message(STATUS "facedetect: dlib ${dlib_VERSION} found: --init auto uses its HOG detector and 68 landmarks")
+else()
+  message(STATUS "facedetect: no dlib (CCA_WITH_DLIB=${CCA_WITH_DLIB}): --init auto uses the Haar cascade only")
+endif()

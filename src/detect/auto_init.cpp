@@ -1,0 +1,77 @@
+#include "detect/auto_init.h"
+
+#include "detect/box_pose.h"
+#include "io/video.h"
+#include "model/face_geometry.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace face {
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+void AutoInitOptions::Check() const {
+  if (dlib_upsample < 0 || dlib_upsample > 3) throw std::invalid_argument("dlib upsampling must be 0 to 3");
+  if (!(max_fit_rms > 0.0f)) throw std::invalid_argument("the largest landmark fit rms must be positive");
+}
+
+AutoInitializer::AutoInitializer(const CandideModel& model, const AutoInitOptions& options) : model_(&model) {
+  options.Check();
+  DetectorChoice choice = make_detector(options.detector, options.dlib_upsample);
+  detector_ = std::move(choice.detector);
+  note_ = std::move(choice.note);
+  max_fit_rms_ = options.max_fit_rms;
+}
+
+AutoInitializer::AutoInitializer(const CandideModel& model, std::unique_ptr<FaceDetector> detector, float max_fit_rms)
+    : model_(&model), detector_(std::move(detector)), max_fit_rms_(max_fit_rms) {
+  if (!detector_) throw std::invalid_argument("AutoInitializer needs a detector");
+}
+
+std::optional<AutoInit> AutoInitializer::initialize(const cv::Mat& frame, const InitSpec& known) {
+  why_not_.clear();
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<FaceDetection> detection = detector_->detect(to_grey(frame));
+  const double detect_ms = milliseconds_since(start);
+  if (!detection) {
+    why_not_ = std::string(detector_->name()) + " found no face";
+    return std::nullopt;
+  }
+
+  InitSpec spec = known;
+  spec.pose.reset();
+  spec.vertices_2d.reset();
+  spec.landmarks68 = detection->landmarks68;
+  if (!spec.camera) spec.camera = Camera::default_for(frame.cols, frame.rows);
+  if (!spec.landmarks68) {
+    const FaceGeometry geometry(*model_, spec.shape_units.value_or(std::vector<float>{}));
+    spec.pose = pose_from_box(detection->box, kHaarFraming, geometry.face_width(), *spec.camera);
+  }
+  const auto fit_start = std::chrono::steady_clock::now();
+  AutoInit out;
+  try {
+    out.face = resolve_init(spec, *model_, frame.size());
+  } catch (const std::invalid_argument& e) {
+    why_not_ = std::string(detector_->name()) + " found a face that cannot be fitted: " + e.what();
+    return std::nullopt;
+  }
+  const float worst = max_fit_rms_ * static_cast<float>(detection->box.width);
+  if (out.face.fit_rms_px > worst) {
+    why_not_ = std::string(detector_->name()) + "'s landmarks fit the model badly (rms " +
+               std::to_string(out.face.fit_rms_px) + " px)";
+    return std::nullopt;
+  }
+  out.fit_ms = milliseconds_since(fit_start);
+  out.detect_ms = detect_ms;
+  out.detection = std::move(*detection);
+  out.detector = detector_->name();
+  return out;
+}
+
+}  // namespace face

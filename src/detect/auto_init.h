@@ -1,0 +1,68 @@
+#pragma once
+// --init auto, and re-initialization after the tracker loses the face: detect
+// the face in a frame and fit the Candide model to it. With landmarks (dlib)
+// the 68 points go through resolve_init's landmarks68 fit (pose, shape and
+// animation units, track/landmark_map.h); with a box only (Haar) a frontal,
+// neutral face is placed in the box (detect/box_pose.h).
+
+#include "detect/detector_choice.h"
+#include "detect/face_detector.h"
+#include "io/init_json.h"
+#include "model/candide_model.h"
+#include "track/init_fit.h"
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace face {
+
+struct AutoInitOptions {
+  DetectorKind detector = DetectorKind::kAuto;  // see make_detector
+  int dlib_upsample = 0;    // frame doublings before dlib's detector: 0 finds faces from ~80 px wide
+  float max_fit_rms = 0.1f;  // of the box width: a worse landmark fit is not taken for a face
+
+  void Check() const;  // throws std::invalid_argument with a one-line reason
+};
+
+struct AutoInit {
+  InitialFace face;
+  FaceDetection detection;
+  std::string_view detector;  // the name of the detector that found it
+  double detect_ms = 0;       // detection (and landmarks) time
+  double fit_ms = 0;          // model fit time
+};
+
+class AutoInitializer {
+ public:
+  // Loads the detector's models once. `model` must outlive this object.
+  // Throws std::runtime_error when the chosen detector is not available.
+  AutoInitializer(const CandideModel& model, const AutoInitOptions& options = {});
+  // With a detector of the caller's own (tests, other detectors).
+  AutoInitializer(const CandideModel& model, std::unique_ptr<FaceDetector> detector,
+                  float max_fit_rms = AutoInitOptions{}.max_fit_rms);
+
+  // The face in `frame` (BGR or grey), or nullopt when none is found or its
+  // detection cannot be fitted (why_not() then says which). `known` holds what
+  // is already known and kept as it is: the camera (else the contract's
+  // default for the frame), the person's shape units, animation units. Its
+  // pose and 2-D points are ignored.
+  std::optional<AutoInit> initialize(const cv::Mat& frame, const InitSpec& known = {});
+
+  const FaceDetector& detector() const { return *detector_; }
+  // Why kAuto did not get dlib (empty when it did, or another kind was asked for).
+  const std::string& note() const { return note_; }
+  // Why the last initialize() returned nullopt.
+  const std::string& why_not() const { return why_not_; }
+
+ private:
+  const CandideModel* model_;
+  std::unique_ptr<FaceDetector> detector_;
+  std::string note_, why_not_;
+  float max_fit_rms_;
+};
+
+}  // namespace face

@@ -1,0 +1,22 @@
+# --init auto: face detectors and the fit of Candide to what they find, on
+# synthetic faces (src/synth) and, when ../shared/data is there, the talking face.
+add_library(detect_test_support STATIC synthetic_faces.cpp)
+target_link_libraries(detect_test_support PUBLIC facesynth PRIVATE cca_warnings)
+target_compile_definitions(detect_test_support PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
+
+cca_add_test(detect_auto_init_test SOURCES auto_init_test.cpp LIBS facedetect detect_test_support)
+cca_add_test(detect_box_pose_test SOURCES box_pose_test.cpp LIBS facedetect detect_test_support)
+cca_add_test(detect_talking_face_test SOURCES talking_face_test.cpp LIBS facedetect detect_test_support)
+target_compile_definitions(detect_talking_face_test PRIVATE CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET cca-track AND TARGET cca-synth)
+  cca_add_test(detect_auto_init_cli_test SOURCES auto_init_cli_test.cpp LIBS facedetect detect_test_support)
+  target_compile_definitions(detect_auto_init_cli_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
+    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+  add_dependencies(detect_auto_init_cli_test cca-track cca-synth)
+endif()
+if(TARGET cca-landmarks AND TARGET cca-synth)
+  cca_add_test(detect_landmarks_cli_test SOURCES landmarks_cli_test.cpp LIBS facedetect nlohmann_json::nlohmann_json)
+  target_compile_definitions(detect_landmarks_cli_test PRIVATE CCA_LANDMARKS_EXE="$<TARGET_FILE:cca-landmarks>"
+    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+  add_dependencies(detect_landmarks_cli_test cca-landmarks cca-synth)
+endif()

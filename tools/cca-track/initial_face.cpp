@@ -1,0 +1,46 @@
+#include "initial_face.h"
+
+#include "io/init_json.h"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace face::tools {
+
+InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector)
+    : model_(model), detector_(parse_detector_kind(detector)) {}
+
+InitialFace InitialFaces::resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name) {
+  if (init != "auto") return resolve_init(read_init_json(init), model_, frame0.size());
+  const auto found = detector().initialize(frame0);
+  if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
+  std::cerr << "cca-track: face found in frame 0 of " << video_name << " by " << found->detector << " in "
+            << static_cast<int>(found->detect_ms + 0.5) << " ms, ";
+  if (found->detection.landmarks68)
+    std::cerr << "68 landmarks fitted with rms " << found->face.fit_rms_px << " px\n";
+  else
+    std::cerr << "no landmarks, frontal pose placed in its box" << (auto_->note().empty() ? "" : "; " + auto_->note())
+              << "\n";
+  return found->face;
+}
+
+AutoInitializer& InitialFaces::detector() {
+  if (!auto_) {  // loading dlib's predictor takes seconds: only when first needed
+    AutoInitOptions options;
+    options.detector = detector_;
+    auto_ = std::make_unique<AutoInitializer>(model_, options);
+  }
+  return *auto_;
+}
+
+std::optional<State> InitialFaces::relocate(const cv::Mat& grey, const InitialFace& known) {
+  InitSpec spec;
+  spec.camera = known.camera;
+  spec.shape_units = known.shape_units;
+  const auto found = detector().initialize(grey, spec);
+  if (!found) return std::nullopt;
+  ++relocations_;
+  return found->face.state;
+}
+
+}  // namespace face::tools

@@ -1,0 +1,41 @@
+#pragma once
+// cca-track's --init for one video: an INIT.json (resolve_init), or "auto",
+// which finds the face in frame 0 with a detector (detect/auto_init.h), loaded
+// on first use and then kept for the other videos; and the same detector
+// finding a lost face again (MultiTracker's relocator).
+
+#include "detect/auto_init.h"
+#include "model/candide_model.h"
+#include "track/init_fit.h"
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace face::tools {
+
+class InitialFaces {
+ public:
+  // `detector`: auto, dlib or haar (used only by --init auto).
+  InitialFaces(const CandideModel& model, const std::string& detector);
+
+  // Throws std::runtime_error with one line when there is no face in `frame0`.
+  InitialFace resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name);
+
+  // The state at which `grey` shows the face of a person with `known`'s camera
+  // and shape units, or nothing when no face is found there.
+  std::optional<State> relocate(const cv::Mat& grey, const InitialFace& known);
+  int relocations() const { return relocations_; }
+
+ private:
+  const CandideModel& model_;
+  DetectorKind detector_;
+  AutoInitializer& detector();
+
+  std::unique_ptr<AutoInitializer> auto_;
+  int relocations_ = 0;
+};
+
+}  // namespace face::tools
