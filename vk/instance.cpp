@@ -115,10 +115,15 @@ Instance::Instance(const InstanceOptions& options) : state_(std::make_unique<Mes
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<std::uint32_t>(enabled.size());
   info.ppEnabledExtensionNames = enabled.data();
-  // Chained so that messages raised inside vkCreateInstance/vkDestroyInstance are seen too.
+  // Chained so that messages raised inside vkCreateInstance/vkDestroyInstance
+  // are seen too; without the loader's general chatter there ("Found no
+  // drivers!"), which the error raised below already says in words.
+  VkDebugUtilsMessengerCreateInfoEXT creation_messenger = messenger_info;
+  creation_messenger.messageType &= ~static_cast<VkDebugUtilsMessageTypeFlagsEXT>(
+      VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT);
   if (debug_utils) {
-    info.pNext = &messenger_info;
-    if (sync_validation) messenger_info.pNext = &features;
+    info.pNext = &creation_messenger;
+    if (sync_validation) creation_messenger.pNext = &features;
   }
   const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {

@@ -55,6 +55,7 @@ TEST_F(CcaTrackVulkanCli, AnUnknownDeviceNamesTheDevicesThatExist) {
 TEST_F(CcaTrackVulkanCli, NoVulkanDriverIsAClearError) {
   const ToolRun r = track("--backend vulkan", kNoDriver);
   expect_clean_failure(r, "no Vulkan device found");
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << "the loader's own message is not repeated:\n" << r.err;
 }
 
 TEST_F(CcaTrackVulkanCli, AutoWithoutADriverFallsBackToTheCpu) {

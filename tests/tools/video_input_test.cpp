@@ -94,8 +94,16 @@ TEST_F(VideoInput, AnAviCutInHalfKeepsTheFramesBeforeTheCut) {
       << cut_reader.early_end_message();
   EXPECT_FALSE(cut_reader.read(frame)) << "stays ended";
 
-  // cca-track writes a row for every frame that could be decoded.
+  // cca-track writes a row for every frame that could be decoded, and says
+  // that the video ended early with exit status 2.
   const ToolRun r = track(half, path("half.csv"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("error: video '" + half + "' ended after " + std::to_string(kept) + " of the 16"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("the " + std::to_string(kept) + " frames before it are in " + path("half.csv")),
+            std::string::npos)
+      << r.err;
   ASSERT_TRUE(std::filesystem::exists(path("half.csv"))) << r.err;
   const std::vector<TrackRow> rows = read_track_csv(path("half.csv"));
   ASSERT_EQ(static_cast<int>(rows.size()), kept) << r.err;

@@ -148,7 +148,17 @@ int run(const Arguments& args) {
     std::cerr << "cca-track: " << st.frames << " frames of " << st.name << " written, " << st.lost << " lost, " << st.relocated
               << " restarted from the detector, " << st.retrained << " retrained\n";
   }
-  return 0;
+  // A damaged video keeps the rows of the frames before the damage (they are
+  // good), but the run is not a success: exit 2 tells "short CSV written"
+  // from 1, "nothing written".
+  int status = 0;
+  for (size_t s = 0; s < streams.size(); ++s)
+    if (streams[s].video->ended_early()) {
+      std::cerr << "cca-track: error: " << streams[s].video->early_end_message() << "; the " << streams[s].frames
+                << " frames before it are in " << args.outs[s] << "\n";
+      status = 2;
+    }
+  return status;
 }
 
 }  // namespace
