@@ -46,7 +46,8 @@ def main():
     series = defaultdict(lambda: defaultdict(lambda: ([], [])))
     for r in load(args.json):
         try:
-            label = f"{r['backend']}: {r['device']}"
+            device = r["device"].split(" [")[0]  # "#0 llvmpipe (LLVM 15.0.6, 256 bits)", not its long tail
+            label = device if r["backend"] == "cpu" else f"vulkan: {device}"
             per_cpu = 1000.0 * r["streams"] / r["cpu_ms_per_frame"] if r["cpu_ms_per_frame"] > 0 else float("nan")
             cpu, wall = series[label][r["streams"]]
             cpu.append(per_cpu)
@@ -59,8 +60,11 @@ def main():
         streams = sorted(points)
         for ax, which in zip(axes, (0, 1)):
             ax.plot(streams, [statistics.median(points[s][which]) for s in streams], marker="o", label=label)
+    all_streams = sorted({s for points in series.values() for s in points})
     for ax, title in zip(axes, ("tracked frames per CPU-second (per core)", "tracked frames per wall second")):
         ax.set_xscale("log", base=2)
+        ax.set_xticks(all_streams, [str(s) for s in all_streams])
+        ax.set_ylim(bottom=0)
         ax.set_xlabel("streams")
         ax.set_title(title, fontsize=10)
         ax.grid(True, alpha=0.3)
@@ -68,7 +72,7 @@ def main():
     axes[0].text(1, 4050, "CPU target 4000", fontsize=7, color="grey")
     axes[0].axhline(2000, color="grey", ls=":", lw=0.8)
     axes[0].text(1, 2050, "lavapipe target 2000", fontsize=7, color="grey")
-    axes[0].legend(fontsize=7, loc="lower right")
+    axes[1].legend(fontsize=8, loc="upper left")
     fig.suptitle("cca-bench, variant 3 (3 models x 5 iterations)", fontsize=11)
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
