@@ -12,9 +12,13 @@ function(cca_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endfunction()
 
-set(CCA_TEST_MODULES "vk;cca;src;synth;tools;backend;detect" CACHE STRING "Test folders to build (all by default)")
-foreach(module ${CCA_TEST_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+# Every test folder, in dependency order (backend reuses vk's fixture). The
+# cache variable only picks some; empty means all, so that a new folder is
+# never silently left out of an existing build directory.
+set(cca_test_folders vk cca src synth tools backend detect)
+set(CCA_TEST_MODULES "" CACHE STRING "Test folders to build, e.g. \"cca;src\" (empty: all)")
+foreach(module ${cca_test_folders})
+  if(CCA_TEST_MODULES STREQUAL "" OR module IN_LIST CCA_TEST_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
