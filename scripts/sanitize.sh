@@ -53,7 +53,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCCA_WERROR="${CCA_WERROR:-ON}" "${launcher[@]}" >/dev/null
+  -DCCA_WERROR="${CCA_WERROR:-ON}" -DCCA_TEST_MODULES= "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "${CCA_ASAN_JOBS:-$(nproc)}"
 built=$SECONDS
 echo "sanitize.sh: built in $((built - start)) s" >&2
