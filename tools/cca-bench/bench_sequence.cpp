@@ -1,10 +1,8 @@
 #include "bench_sequence.h"
 
-#include "detect/auto_init.h"
-#include "io/init_json.h"
+#include "common/initial_face.h"
 #include "io/video.h"
 #include "synth/sequence.h"
-#include "track/init_fit.h"
 
 #include <chrono>
 #include <stdexcept>
@@ -41,15 +39,8 @@ LoadedSequence video_sequence(const CandideModel& model, const std::string& vide
   if (out.frames.greys.size() < 2) throw std::runtime_error("video '" + video + "' has fewer than 2 frames");
   out.decode_ms_per_frame = decode_ms / static_cast<double>(out.frames.greys.size());
 
-  InitialFace face;
-  if (init == "auto") {
-    AutoInitializer detector(model);
-    const auto found = detector.initialize(out.frames.greys[0]);
-    if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video + "' (" + detector.why_not() + ")");
-    face = found->face;
-  } else {
-    face = resolve_init(read_init_json(init), model, out.frames.greys[0].size());
-  }
+  InitialFaces initial_faces(model, "auto", "cca-bench");
+  const InitialFace face = initial_faces.resolve(init, out.frames.greys[0], video);
   auto geometry = std::make_shared<FaceGeometry>(model, face.shape_units);
   out.frames.geometry = geometry.get();
   out.frames.camera = face.camera;

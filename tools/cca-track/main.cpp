@@ -1,10 +1,10 @@
 // cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
 // tracker on one or more videos, advanced together on one backend.
 #include "backend_choice.h"
+#include "common/initial_face.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
 #include "common/tool_main.h"
-#include "initial_face.h"
 #include "io/atomic_file.h"
 #include "io/init_json.h"
 #include "io/track_csv.h"
@@ -70,7 +70,7 @@ int run(const Arguments& args) {
   const auto layouts = face::SfiLayouts::build(model);
   std::vector<Stream> streams(args.videos.size());
   std::vector<face::InitialFace> inits;
-  face::tools::InitialFaces initial_faces(model, args.detector);
+  face::tools::InitialFaces initial_faces(model, args.detector, "cca-track");
   for (size_t s = 0; s < streams.size(); ++s) {
     Stream& st = streams[s];
     st.name = args.videos[s];

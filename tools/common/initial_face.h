@@ -1,5 +1,5 @@
 #pragma once
-// cca-track's --init for one video: an INIT.json (resolve_init), or "auto",
+// A tool's --init for one video: an INIT.json (resolve_init), or "auto",
 // which finds the face in frame 0 with a detector (detect/auto_init.h), loaded
 // on first use and then kept for the other videos; and the same detector
 // finding a lost face again (MultiTracker's relocator).
@@ -18,8 +18,9 @@ namespace face::tools {
 
 class InitialFaces {
  public:
-  // `detector`: auto, dlib or haar (used only by --init auto).
-  InitialFaces(const CandideModel& model, const std::string& detector);
+  // `detector`: auto, dlib or haar (used only by --init auto); `tool` names
+  // the tool in what it reports on standard error.
+  InitialFaces(const CandideModel& model, const std::string& detector, std::string tool);
 
   // Throws std::runtime_error with one line when there is no face in `frame0`.
   InitialFace resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name);
@@ -32,6 +33,7 @@ class InitialFaces {
  private:
   const CandideModel& model_;
   DetectorKind detector_;
+  std::string tool_;
   AutoInitializer& detector();
 
   std::unique_ptr<AutoInitializer> auto_;

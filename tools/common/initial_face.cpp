@@ -1,20 +1,21 @@
-#include "initial_face.h"
+#include "common/initial_face.h"
 
 #include "io/init_json.h"
 
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 namespace face::tools {
 
-InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector)
-    : model_(model), detector_(parse_detector_kind(detector)) {}
+InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector, std::string tool)
+    : model_(model), detector_(parse_detector_kind(detector)), tool_(std::move(tool)) {}
 
 InitialFace InitialFaces::resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name) {
   if (init != "auto") return resolve_init(read_init_json(init), model_, frame0.size());
   const auto found = detector().initialize(frame0);
   if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
-  std::cerr << "cca-track: face found in frame 0 of " << video_name << " by " << found->detector << " in "
+  std::cerr << tool_ << ": face found in frame 0 of " << video_name << " by " << found->detector << " in "
             << static_cast<int>(found->detect_ms + 0.5) << " ms, ";
   if (found->detection.landmarks68)
     std::cerr << "68 landmarks fitted with rms " << found->face.fit_rms_px << " px\n";
