@@ -103,13 +103,12 @@ std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
     // A numeric fault: the residual is measured at the start instead.
     if (!streams_[s].state.allFinite() || !(streams_[s].state[kTz] > 0.0f)) streams_[s].state = start[s];
   }
-  const std::vector<float> residuals = normalized_residuals(SfiKind::kPose, all);
-  const int pose_pixels = (*layouts_)[SfiKind::kPose].pixel_count();
+  const std::vector<SfiMatch> matches = match_references(SfiKind::kPose, all);
   std::vector<int> trusted, suspects;
   for (int s : all) {
     TrackedFrame& t = out[s];
-    t.valid_fraction = static_cast<float>(last_stats_[s].valid) / static_cast<float>(pose_pixels);
-    t.normalized_residual = residuals[s];
+    t.valid_fraction = matches[s].valid_fraction;
+    t.normalized_residual = matches[s].normalized_residual;
     judge(s, t, relocated[s]);
     if (t.success) trusted.push_back(s);
     // Found in place and still unlike the reference: maybe the face has changed.
@@ -130,19 +129,20 @@ std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
   return out;
 }
 
-std::vector<float> MultiTracker::normalized_residuals(SfiKind sfi, std::span<const int> which) {
-  last_stats_.assign(streams_.size(), {});
+std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, std::span<const int> which) {
   compute_maps(sfi, which);
   std::vector<ResidualStats> stats(which.size());
   backend_->residual_stats(sfi, which, map_pointers_, stats);
-  std::vector<float> out(streams_.size(), INFINITY);
+  const auto pixels = static_cast<float>((*layouts_)[sfi].pixel_count());
+  std::vector<SfiMatch> out(streams_.size());
   for (size_t i = 0; i < which.size(); ++i) {
     const ResidualStats& st = stats[i];
-    last_stats_[which[i]] = st;
+    SfiMatch& m = out[which[i]];
+    m.valid_fraction = static_cast<float>(st.valid) / pixels;
     if (st.valid < 2) continue;
     const double mean = st.reference_sum / st.valid;
     const double variance = std::max(st.reference_sq / st.valid - mean * mean, 1e-12);
-    out[which[i]] = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
+    m.normalized_residual = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
   }
   return out;
 }
@@ -169,10 +169,10 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
   // the occluder.
   for (SfiKind sfi : used_sfis_) {
     if (sfi == SfiKind::kPose || suspects.empty()) continue;
-    const std::vector<float> residuals = normalized_residuals(sfi, suspects);
+    const std::vector<SfiMatch> matches = match_references(sfi, suspects);
     std::vector<int> still;
     for (int s : suspects) {
-      if (residuals[s] > options_.recovery.retrain_residual)
+      if (matches[s].normalized_residual > options_.recovery.retrain_residual)
         still.push_back(s);
       else
         streams_[s].mismatched_run = 0;

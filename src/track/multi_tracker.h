@@ -14,6 +14,7 @@
 #include "track/tracked_frame.h"
 #include "track/trained_face.h"
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -64,9 +65,13 @@ class MultiTracker {
   };
   // Where each stream starts this frame; true where its relocator found the face.
   std::vector<bool> choose_starts(std::span<const cv::Mat> greys);
-  // Normalized residual (rms over the reference's std) of `sfi` per stream
-  // in `which` (indexed by stream; +inf elsewhere); keeps the raw stats.
-  std::vector<float> normalized_residuals(SfiKind sfi, std::span<const int> which);
+  // How well `sfi` at each stream's state matches its reference.
+  struct SfiMatch {
+    float normalized_residual = INFINITY;  // rms(x − x_ref) / std(x_ref) over the valid pixels
+    float valid_fraction = 0;              // of the SFI's pixels
+  };
+  // For the streams in `which`; indexed by stream (default entries elsewhere).
+  std::vector<SfiMatch> match_references(SfiKind sfi, std::span<const int> which);
   // Marks stream s's frame lost or trusted and keeps its loss bookkeeping.
   void judge(int s, TrackedFrame& t, bool relocated);
   // Retrains, at their relocated start, the suspects whose face has changed.
@@ -85,7 +90,6 @@ class MultiTracker {
   Relocator relocator_;
   std::vector<PatchMaps> maps_;
   std::vector<const PatchMaps*> map_pointers_;
-  std::vector<ResidualStats> last_stats_;  // of the last normalized_residuals() call
 };
 
 }  // namespace face
