@@ -10,7 +10,7 @@ set(FACE_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/face_interface.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sfi_sample.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/block_sum.glsl)
-foreach(kernel solve stats reduce update_reference warp)
+foreach(kernel solve stats reduce update_reference warp step commit finish)
   vkc_add_shader_header(face_shaders ${kernel}_spv.h ${kernel}_spv ${kernel}.comp
                         INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                         DEPENDS ${FACE_SHADER_INCLUDES})

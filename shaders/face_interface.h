@@ -50,7 +50,33 @@
 #define FACE_BINDING_DELTAS 9
 // Test pass output: per (slot, pixel) vec4 (sample, residual, valid, 0). Storage buffer of vec4.
 #define FACE_BINDING_WARP_OUT 10
-#define FACE_BINDING_COUNT 11
+
+// ---- The whole-frame path (step.comp and the passes of a batch) ----
+// Per stream, VERTEX_COUNT + 1 RGBA32F texels: the person's neutral mesh
+// (model frame, x y z 0), then its camera (focal_px, cx, cy, 0).
+#define FACE_BINDING_PERSON 11
+// Shared by all streams, RGBA32F: the tracked units' dense displacements
+// (unit k, vertex v at texel k·VERTEX_COUNT + v), then per unit its valid
+// range (lo, hi, 0, 0) at texel 9·VERTEX_COUNT + k (track/state_limits.h).
+#define FACE_BINDING_MESH 12
+// Shared, RGBA32F, three texels per patch of every SFI (SFI s's patches from
+// texel SFI_TABLE_BASE_s): (v0 v1 v2 triangle) as exact floats,
+// (G00 G01 G10 G11), (G20 G21 centroid.col centroid.row): SfiPatch's centroid form.
+#define FACE_BINDING_PATCH_TABLE 13
+// The patch maps the device computes, all SFIs of a slot together: slot s,
+// SFI k, patch p at texels 2·(s·MAPS_STRIDE + MAPS_OFFSET_k + p) and +1.
+// Storage buffer of vec4 (the same memory is FACE_BINDING_PATCH_MAPS).
+#define FACE_BINDING_MAPS_OUT 14
+// Per slot, the state b being iterated: 16 floats. Storage buffer.
+#define FACE_BINDING_STATES 15
+// Per slot, FaceBatchEntry (host-written). Storage buffer.
+#define FACE_BINDING_BATCH 16
+// Per slot, FaceBatchResult (host-read). Storage buffer.
+#define FACE_BINDING_RESULTS 17
+// Per stream of the stage, its SFI's candidate reference after eq. 11 at
+// the final state, one float per pixel, until the host commits it. Storage buffer.
+#define FACE_BINDING_CANDIDATE 18
+#define FACE_BINDING_COUNT 19
 
 // ---- Specialization constants ----
 #define FACE_SPEC_WORKGROUP_SIZE 0  // local_size_x; a power of two
@@ -61,6 +87,14 @@
 #define FACE_SPEC_FRAME_LAYOUT 5    // FACE_FRAMES_*: how FACE_BINDING_FRAMES holds the frames
 #define FACE_SPEC_ADD_BIAS 6        // bool: add FACE_BINDING_BIAS to the sums (Δb) or not (statistics)
 #define FACE_SPEC_SINGLE_BLOCK 7    // bool: one workgroup per slot writes its result itself, no reduce pass
+#define FACE_SPEC_MAPS_STRIDE 8     // patch maps per slot in FACE_BINDING_PATCH_MAPS (PATCH_COUNT for host maps)
+#define FACE_SPEC_MAPS_OFFSET 9     // where this SFI's maps start within a slot's (0 for host maps)
+#define FACE_SPEC_TO_CANDIDATE 10   // bool: update_reference.comp writes FACE_BINDING_CANDIDATE, not x_ref
+#define FACE_SPEC_VERTEX_COUNT 11   // vertices of the mesh (step.comp)
+// Per SFI kind k (0 SFI_1, 1 SFI_2, 2 SFI_3): patches, first patch-table texel, maps offset.
+#define FACE_SPEC_SFI_PATCHES_0 12
+#define FACE_SPEC_SFI_TABLE_BASE_0 15
+#define FACE_SPEC_SFI_MAPS_OFFSET_0 18
 
 // Frame layouts (the bilinear sample needs p[j], p[j+1], p[j+w], p[j+w+1]):
 // bytes: R8_UNORM, the frame as it is; 4 fetches per sample.
@@ -74,6 +108,13 @@
 
 // 1/255 as the C++ float constant of src/sfi/warp.cpp, bit for bit.
 #define FACE_GREY_SCALE_BITS 0x3B808081u
+
+// step.comp's modes (FacePush::mode).
+#define FACE_STEP_INIT 1u    // b ← the batch entry's start (the first step of a frame)
+#define FACE_STEP_UPDATE 2u  // b[first + k] −= Δb[k] for the stage's parameters, then the clamps
+#define FACE_STEP_FINAL 4u   // pose at the start instead where b is not finite or tz ≤ 0
+// FaceBatchEntry::flags.
+#define FACE_BATCH_COMMIT 1u  // the candidate references become the references (commit.comp)
 
 // A pixel's column, row and patch in one 32-bit word.
 #define FACE_PIXEL_COL_BITS 8u
@@ -97,14 +138,35 @@ constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::ui
 
 // Per-dispatch values.
 struct FacePush {
-  std::uint32_t slot_count;  // streams in this call; gl_WorkGroupID.y < slot_count
-  std::uint32_t blocks;      // workgroups per slot along x, each over a contiguous pixel range
-  float alpha;               // reference update x_ref ← α·x_ref + (1−α)·x (eq. 11)
+  std::uint32_t slot_count;   // streams in this call; gl_WorkGroupID.y < slot_count
+  std::uint32_t blocks;       // workgroups per slot along x, each over a contiguous pixel range
+  float alpha;                // reference update x_ref ← α·x_ref + (1−α)·x (eq. 11)
+  std::uint32_t mode;         // step.comp: FACE_STEP_* bits
+  std::uint32_t pose_mask;    // step.comp: bit k: write the maps of SFI kind k
+  std::uint32_t param_first;  // step.comp: the stage's first state entry (its entries are contiguous)
+  std::uint32_t param_count;  // step.comp: and how many
   std::uint32_t reserved;
 };
-static_assert(sizeof(FacePush) == 16);
+static_assert(sizeof(FacePush) == 32);
 static_assert(offsetof(FacePush, slot_count) == 0 && offsetof(FacePush, blocks) == 4 &&
-              offsetof(FacePush, alpha) == 8 && offsetof(FacePush, reserved) == 12);
+              offsetof(FacePush, alpha) == 8 && offsetof(FacePush, mode) == 12 &&
+              offsetof(FacePush, pose_mask) == 16 && offsetof(FacePush, param_first) == 20 &&
+              offsetof(FacePush, param_count) == 24);
+
+// One stream's part of a batch, written by the host.
+struct FaceBatchEntry {
+  float start[16];  // the state the frame starts from (15 used)
+  std::uint32_t flags;  // FACE_BATCH_*
+  std::uint32_t reserved[3];
+};
+static_assert(sizeof(FaceBatchEntry) == 80 && offsetof(FaceBatchEntry, flags) == 64);
+
+// What a batch leaves for the host per slot.
+struct FaceBatchResult {
+  float state[16];  // b after the last iteration
+  float stats[4];   // SFI_1: valid, Σ(x−x_ref)², Σx_ref, Σx_ref² (at the start where b is not finite)
+};
+static_assert(sizeof(FaceBatchResult) == 80 && offsetof(FaceBatchResult, stats) == 64);
 
 // One call slot: where its stream's frame is and which stream it is.
 //   frame_base: where the frame starts in FACE_BINDING_FRAMES: its first
@@ -133,8 +195,22 @@ layout(push_constant) uniform FacePush {
   uint slot_count;
   uint blocks;
   float alpha;
+  uint mode;
+  uint pose_mask;
+  uint param_first;
+  uint param_count;
   uint reserved;
 } pc;
+
+struct FaceBatchEntry {
+  float start[16];
+  uint flags;
+  uint reserved[3];
+};
+struct FaceBatchResult {
+  float state[16];
+  vec4 stats;
+};
 
 layout(local_size_x_id = FACE_SPEC_WORKGROUP_SIZE) in;
 layout(constant_id = FACE_SPEC_PIXEL_COUNT) const uint PIXEL_COUNT = 1;
@@ -144,6 +220,19 @@ layout(constant_id = FACE_SPEC_OUT_VEC4) const uint OUT_VEC4 = 1;
 layout(constant_id = FACE_SPEC_FRAME_LAYOUT) const uint FRAME_LAYOUT = FACE_FRAMES_BYTES;
 layout(constant_id = FACE_SPEC_ADD_BIAS) const bool ADD_BIAS = false;
 layout(constant_id = FACE_SPEC_SINGLE_BLOCK) const bool SINGLE_BLOCK = false;
+layout(constant_id = FACE_SPEC_MAPS_STRIDE) const uint MAPS_STRIDE = 1;
+layout(constant_id = FACE_SPEC_MAPS_OFFSET) const uint MAPS_OFFSET = 0;
+layout(constant_id = FACE_SPEC_TO_CANDIDATE) const bool TO_CANDIDATE = false;
+layout(constant_id = FACE_SPEC_VERTEX_COUNT) const uint VERTEX_COUNT = 1;
+layout(constant_id = FACE_SPEC_SFI_PATCHES_0) const uint SFI_PATCHES_0 = 0;
+layout(constant_id = FACE_SPEC_SFI_PATCHES_0 + 1) const uint SFI_PATCHES_1 = 0;
+layout(constant_id = FACE_SPEC_SFI_PATCHES_0 + 2) const uint SFI_PATCHES_2 = 0;
+layout(constant_id = FACE_SPEC_SFI_TABLE_BASE_0) const uint SFI_TABLE_BASE_0 = 0;
+layout(constant_id = FACE_SPEC_SFI_TABLE_BASE_0 + 1) const uint SFI_TABLE_BASE_1 = 0;
+layout(constant_id = FACE_SPEC_SFI_TABLE_BASE_0 + 2) const uint SFI_TABLE_BASE_2 = 0;
+layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0) const uint SFI_MAPS_OFFSET_0 = 0;
+layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0 + 1) const uint SFI_MAPS_OFFSET_1 = 0;
+layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0 + 2) const uint SFI_MAPS_OFFSET_2 = 0;
 const uint MODEL_TEXELS = (PARAM_COUNT + 4u) / 4u;
 #endif
 

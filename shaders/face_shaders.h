@@ -14,8 +14,11 @@ enum class Kernel {
   kReduce,           // reduce.comp: partial sums → Δb (with bias) or statistics
   kUpdateReference,  // update_reference.comp: eq. 11
   kWarp,             // warp.comp: samples, residuals and masks (tests, tools)
+  kStep,             // step.comp: a batch's update of b and the patch maps at it
+  kCommit,           // commit.comp: a batch's trusted candidate references become x_ref
+  kFinish,           // finish.comp: a batch's states and statistics for the host
 };
-inline constexpr int kKernelCount = 5;
+inline constexpr int kKernelCount = 8;
 
 std::span<const std::uint32_t> spirv(Kernel kernel);
 const char* kernel_name(Kernel kernel);  // "solve.comp", ...

@@ -60,7 +60,7 @@ float sample_pixel(Slot s, uint slot, uint pixel, out bool valid) {
   const float col = float(word & ((1u << FACE_PIXEL_COL_BITS) - 1u));
   const float row = float((word >> FACE_PIXEL_COL_BITS) & ((1u << FACE_PIXEL_ROW_BITS) - 1u));
   const uint patch_index = word >> (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS);
-  const int t = int(2u * (slot * PATCH_COUNT + patch_index));
+  const int t = int(2u * (slot * MAPS_STRIDE + MAPS_OFFSET + patch_index));
   const vec4 a0 = texelFetch(patch_maps, t);
   const vec4 a1 = texelFetch(patch_maps, t + 1);
   precise float u = a0.x * col + a0.y * row + a0.z;

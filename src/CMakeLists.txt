@@ -35,7 +35,7 @@ target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # values): no multiply-add contracted into an FMA in either, whatever -march.
 # The AVX2 kernels get their instruction set from a function attribute, not
 # from flags here (sfi/warp_avx2.cpp says why).
-set_source_files_properties(sfi/warp.cpp sfi/warp_avx2.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(sfi/warp.cpp sfi/warp_avx2.cpp sfi/patch_maps.cpp model/face_geometry.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(facetrack PUBLIC cca Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads PRIVATE nlohmann_json::nlohmann_json cca_warnings)
 target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(facetrack PRIVATE

@@ -55,10 +55,10 @@ void CommandBuffer::destroy() noexcept {
   cmd_ = VK_NULL_HANDLE;
 }
 
-void CommandBuffer::begin() {
+void CommandBuffer::begin(Use use) {
   VkCommandBufferBeginInfo info{};
   info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  info.flags = use == Use::kOnce ? VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT : 0;
   check(vkBeginCommandBuffer(cmd_, &info), "vkBeginCommandBuffer", "starting to record commands");
 }
 
@@ -100,6 +100,16 @@ void CommandBuffer::dispatch(std::uint32_t x, std::uint32_t y, std::uint32_t z) 
     }
   }
   vkCmdDispatch(cmd_, x, y, z);
+}
+
+void CommandBuffer::memory_barrier(Access src, Access dst, std::string_view what_it_orders) {
+  if (what_it_orders.empty()) fail(ErrorKind::kInvalidArgument, "a memory barrier must say what it orders");
+  debug_utils_.insert_label(cmd_, "barrier: " + std::string(what_it_orders));
+  VkMemoryBarrier barrier{};
+  barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+  barrier.srcAccessMask = src.access;
+  barrier.dstAccessMask = dst.access;
+  vkCmdPipelineBarrier(cmd_, src.stage, dst.stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
 void CommandBuffer::buffer_barrier(const Buffer& buffer, Access src, Access dst,

@@ -52,7 +52,10 @@ class CommandBuffer {
 
   VkCommandBuffer handle() const noexcept { return cmd_; }
 
-  void begin();  // One-time submit; resets what was recorded before.
+  // Resets what was recorded before. kOnce: submitted once; kReusable: the
+  // recording is submitted again and again (never while still pending).
+  enum class Use { kOnce, kReusable };
+  void begin(Use use = Use::kOnce);
   void end();
 
   void bind_pipeline(const ComputePipeline& pipeline);
@@ -70,6 +73,8 @@ class CommandBuffer {
   // Group counts are checked against maxComputeWorkGroupCount.
   void dispatch(std::uint32_t x, std::uint32_t y = 1, std::uint32_t z = 1);
 
+  // Orders every `src` access before every `dst` access, whatever buffer.
+  void memory_barrier(Access src, Access dst, std::string_view what_it_orders);
   // Orders `src` accesses to `buffer` (whole range) before `dst` accesses.
   void buffer_barrier(const Buffer& buffer, Access src, Access dst,
                       std::string_view what_it_orders);

@@ -1,8 +1,10 @@
 #include "backend/cpu_backend.h"
 
 #include "sfi/warp_avx2.h"
+#include "track/state_limits.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace face {
 namespace {
@@ -27,7 +29,8 @@ std::string CpuBackend::name() const {
 }
 
 CpuBackend::Stream CpuBackend::make_stream(const TrainedFace& face) {
-  Stream s{face, {}, {}};
+  Stream s;
+  s.face = face;
   for (const LinearStage& stage : face.stages) s.bias.push_back(stage.regression.bias().transpose());
   return s;
 }
@@ -39,9 +42,30 @@ int CpuBackend::add_stream(const TrainedFace& face) {
 
 void CpuBackend::replace_stream(int index, const TrainedFace& face) {
   Stream& s = stream(index);
-  cv::Mat frame = s.frame;
-  s = make_stream(face);
-  s.frame = frame;
+  Stream fresh = make_stream(face);
+  fresh.frame = s.frame;
+  fresh.geometry = std::move(s.geometry);
+  fresh.camera = s.camera;
+  fresh.frame_buffers = s.frame_buffers;
+  s = std::move(fresh);  // the old candidate references go: they belong to the old model
+}
+
+void CpuBackend::set_geometry(int index, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) {
+  if (frame_size.width < 2 || frame_size.height < 2) throw std::invalid_argument("frames need at least 2×2 pixels");
+  Stream& s = stream(index);
+  s.geometry.emplace(geometry);
+  s.camera = camera;
+  for (cv::Mat& buffer : s.frame_buffers) buffer.create(frame_size, CV_8UC1);
+}
+
+cv::Mat CpuBackend::frame_buffer(int index, cv::Size size) {
+  cv::Mat& buffer = stream(index).frame_buffers[submits_ % 2];
+  if (buffer.empty()) throw std::logic_error("stream " + std::to_string(index) + " has no frame size (set_geometry)");
+  if (buffer.size() != size)
+    throw std::invalid_argument("stream " + std::to_string(index) + "'s frames are " + std::to_string(buffer.cols) +
+                                "×" + std::to_string(buffer.rows) + ", not " + std::to_string(size.width) + "×" +
+                                std::to_string(size.height));
+  return buffer;
 }
 
 CpuBackend::Stream& CpuBackend::stream(int index) {
@@ -99,6 +123,37 @@ void CpuBackend::solve_one(const Stream& s, int stage_index, const PatchMaps& ma
   delta = stage.regression.predict(Eigen::Map<const Eigen::RowVectorXf>(scratch.residual.data(), n)).transpose();
 }
 
+ResidualStats CpuBackend::stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const {
+  check_uses(s, sfi);
+  const auto& reference = s.face.reference[static_cast<int>(sfi)];
+  if (simd_) {
+    const ResidualSums sums = warp_residual_sums_avx2((*layouts_)[sfi], maps, grey_view(s.frame), reference);
+    return {sums.valid, sums.residual_sq, sums.reference_sum, sums.reference_sq};
+  }
+  ResidualStats out;
+  out.valid = sample(s, sfi, maps, scratch);
+  for (size_t k = 0; k < reference.size(); ++k) {
+    if (!scratch.valid[k]) continue;
+    const double e = scratch.sample[k] - reference[k];
+    out.residual_sq += e * e;
+    out.reference_sum += reference[k];
+    out.reference_sq += double(reference[k]) * reference[k];
+  }
+  return out;
+}
+
+void CpuBackend::blend_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, float alpha, Scratch& scratch,
+                           std::vector<float>& reference) const {
+  check_uses(s, sfi);
+  if (simd_) {
+    warp_blend_reference_avx2((*layouts_)[sfi], maps, grey_view(s.frame), alpha, reference);
+    return;
+  }
+  sample(s, sfi, maps, scratch);
+  for (size_t k = 0; k < reference.size(); ++k)
+    if (scratch.valid[k]) reference[k] = alpha * reference[k] + (1.0f - alpha) * scratch.sample[k];
+}
+
 void CpuBackend::solve(int stage_index, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                        std::span<Eigen::VectorXf> deltas) {
   check_batch(streams.size(), maps.size(), deltas.size(), "solve");
@@ -111,24 +166,7 @@ void CpuBackend::residual_stats(SfiKind sfi, std::span<const int> streams, std::
                                 std::span<ResidualStats> stats) {
   check_batch(streams.size(), maps.size(), stats.size(), "residual_stats");
   for_each_item(streams.size(), [&](std::size_t i, Scratch& scratch) {
-    const Stream& s = stream(streams[i]);
-    check_uses(s, sfi);
-    const auto& reference = s.face.reference[static_cast<int>(sfi)];
-    if (simd_) {
-      const ResidualSums sums = warp_residual_sums_avx2((*layouts_)[sfi], *maps[i], grey_view(s.frame), reference);
-      stats[i] = {sums.valid, sums.residual_sq, sums.reference_sum, sums.reference_sq};
-      return;
-    }
-    ResidualStats out;
-    out.valid = sample(s, sfi, *maps[i], scratch);
-    for (size_t k = 0; k < reference.size(); ++k) {
-      if (!scratch.valid[k]) continue;
-      const double e = scratch.sample[k] - reference[k];
-      out.residual_sq += e * e;
-      out.reference_sum += reference[k];
-      out.reference_sq += double(reference[k]) * reference[k];
-    }
-    stats[i] = out;
+    stats[i] = stats_one(stream(streams[i]), sfi, *maps[i], scratch);
   });
 }
 
@@ -145,20 +183,72 @@ void CpuBackend::update_reference(SfiKind sfi, std::span<const int> streams, std
   }
   for_each_item(streams.size(), [&](std::size_t i, Scratch& scratch) {
     Stream& s = stream(streams[i]);
-    check_uses(s, sfi);
-    auto& reference = s.face.reference[static_cast<int>(sfi)];
-    if (simd_) {
-      warp_blend_reference_avx2((*layouts_)[sfi], *maps[i], grey_view(s.frame), alpha, reference);
-      return;
-    }
-    sample(s, sfi, *maps[i], scratch);
-    for (size_t k = 0; k < reference.size(); ++k)
-      if (scratch.valid[k]) reference[k] = alpha * reference[k] + (1.0f - alpha) * scratch.sample[k];
+    blend_one(s, sfi, *maps[i], alpha, scratch, s.face.reference[static_cast<int>(sfi)]);
   });
 }
 
 std::vector<float> CpuBackend::reference(int index, SfiKind sfi) const {
   return stream(index).face.reference[static_cast<int>(sfi)];
+}
+
+FrameResult CpuBackend::track_one(Stream& s, const FrameRequest& request, const BatchSettings& settings,
+                                  Scratch& scratch) const {
+  if (request.commit_reference && s.has_candidate) std::swap(s.face.reference, s.candidate);
+  s.has_candidate = false;
+  const FaceGeometry& geometry = *s.geometry;
+  State b = request.start;
+  for (std::size_t k = 0; k < s.face.stages.size(); ++k) {
+    const LinearStage& stage = s.face.stages[k];
+    for (int it = 0; it < settings.iterations; ++it) {
+      patch_maps_at(geometry, s.camera, b, (*layouts_)[stage.sfi], scratch.maps);
+      solve_one(s, static_cast<int>(k), scratch.maps, scratch, scratch.delta);
+      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= scratch.delta[static_cast<Eigen::Index>(p)];
+      b = clamp_animation(b);
+    }
+  }
+  FrameResult result;
+  result.state = b;
+  // A numeric fault: the residual is measured at the start instead.
+  const State& at = b.allFinite() && b[kTz] > 0.0f ? b : request.start;
+  patch_maps_at(geometry, s.camera, at, (*layouts_)[SfiKind::kPose], scratch.maps);
+  result.stats = stats_one(s, SfiKind::kPose, scratch.maps, scratch);
+  if (settings.alpha < 1.0f) {
+    for (int sfi = 0; sfi < kSfiKindCount; ++sfi) {
+      if (s.face.reference[sfi].empty()) continue;
+      const auto kind = static_cast<SfiKind>(sfi);
+      if (kind != SfiKind::kPose) patch_maps_at(geometry, s.camera, at, (*layouts_)[kind], scratch.maps);
+      s.candidate[sfi] = s.face.reference[sfi];
+      blend_one(s, kind, scratch.maps, settings.alpha, scratch, s.candidate[sfi]);
+    }
+    s.has_candidate = true;
+  }
+  return result;
+}
+
+void CpuBackend::submit(std::span<const FrameRequest> batch, const BatchSettings& settings) {
+  if (submitted_) throw std::logic_error("CpuBackend::submit: the previous batch was not collected");
+  if (settings.iterations < 0) throw std::invalid_argument("a batch needs iterations ≥ 0");
+  std::vector<bool> listed(streams_.size(), false);
+  for (const FrameRequest& r : batch) {
+    Stream& s = stream(r.stream);
+    if (listed[static_cast<std::size_t>(r.stream)])
+      throw std::invalid_argument("stream " + std::to_string(r.stream) + " is listed twice in one batch");
+    listed[static_cast<std::size_t>(r.stream)] = true;
+    if (!s.geometry) throw std::logic_error("stream " + std::to_string(r.stream) + " has no geometry (set_geometry)");
+    if (s.frame.empty()) throw std::logic_error("stream " + std::to_string(r.stream) + " has no frame (set_frame)");
+  }
+  results_.resize(batch.size());
+  for_each_item(batch.size(), [&](std::size_t i, Scratch& scratch) {
+    results_[i] = track_one(stream(batch[i].stream), batch[i], settings, scratch);
+  });
+  ++submits_;
+  submitted_ = true;
+}
+
+std::span<const FrameResult> CpuBackend::collect() {
+  if (!submitted_) throw std::logic_error("CpuBackend::collect without a submitted batch");
+  submitted_ = false;
+  return results_;
 }
 
 }  // namespace face

@@ -10,7 +10,9 @@
 #include "backend/tracking_backend.h"
 #include "track/sfi_sampler.h"
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace face {
@@ -24,6 +26,7 @@ class CpuBackend final : public TrackingBackend {
   bool uses_simd() const { return simd_; }
   int threads() const { return pool_.workers(); }
 
+  using TrackingBackend::add_stream;  // and with its geometry
   int add_stream(const TrainedFace& face) override;
   void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
@@ -34,17 +37,30 @@ class CpuBackend final : public TrackingBackend {
   void update_reference(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                         float alpha) override;
   std::vector<float> reference(int stream, SfiKind sfi) const override;
+  void set_geometry(int stream, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) override;
+  cv::Mat frame_buffer(int stream, cv::Size size) override;
+  // Tracks the whole batch before it returns (each worker takes whole streams).
+  void submit(std::span<const FrameRequest> batch, const BatchSettings& settings) override;
+  std::span<const FrameResult> collect() override;
 
  private:
   struct Stream {
     TrainedFace face;
     std::vector<Eigen::VectorXf> bias;  // per stage: predict(r) = r·G + bias, added after the fused r·G
     cv::Mat frame;
+    std::optional<FaceGeometry> geometry;  // for the whole-frame path
+    Camera camera;
+    std::array<cv::Mat, 2> frame_buffers;  // taking turns (frame_buffer)
+    // x_ref after eq. 11 at the last submit's final state, until committed.
+    std::array<std::vector<float>, kSfiKindCount> candidate;
+    bool has_candidate = false;
   };
   // One per worker, so that workers never share a buffer.
   struct Scratch {
     std::vector<float> sample, residual;
     std::vector<std::uint8_t> valid;
+    PatchMaps maps;
+    Eigen::VectorXf delta;
   };
 
   static Stream make_stream(const TrainedFace& face);
@@ -56,6 +72,12 @@ class CpuBackend final : public TrackingBackend {
   int sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
   void solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
                  Eigen::VectorXf& delta) const;
+  ResidualStats stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
+  // reference ← α·reference + (1−α)·W(maps, frame) at the valid pixels.
+  void blend_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, float alpha, Scratch& scratch,
+                 std::vector<float>& reference) const;
+  // One stream's whole frame (the whole-frame path).
+  FrameResult track_one(Stream& s, const FrameRequest& request, const BatchSettings& settings, Scratch& scratch) const;
   // Calls body(i, scratch) for i in [0, count) on the pool, each worker with its own scratch.
   template <typename Body>
   void for_each_item(std::size_t count, const Body& body);
@@ -64,6 +86,9 @@ class CpuBackend final : public TrackingBackend {
   bool simd_;
   std::vector<Stream> streams_;
   std::vector<Scratch> scratch_;
+  std::uint64_t submits_ = 0;     // which of each stream's frame buffers is next
+  std::vector<FrameResult> results_;
+  bool submitted_ = false;        // a batch waits for collect()
   ThreadPool pool_;  // last: its threads stop before the rest is destroyed
 };
 

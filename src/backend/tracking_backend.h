@@ -1,14 +1,24 @@
 #pragma once
-// The per-pixel work of tracking, for many independent streams at once: the
-// warp W(g(b), Y) with the residual and the product with G (eq. 10), residual
-// statistics for the confidence, and the reference update (eq. 11). The host
-// keeps everything per-vertex (posing the mesh, the patch maps) and hands the
-// backend one patch-map table per stream and call, so a backend never needs
-// to know about faces beyond SFI layouts.
+// The work of tracking, for many independent streams at once. Two levels:
+//
+// - Whole frames (submit/collect): for a batch of streams, every iteration
+//   of every stage of eq. 10 (pose the mesh, patch maps, warp, residual, r·G,
+//   the update of b with its clamps), then the SFI_1 statistics and a
+//   candidate reference update (eq. 11) at the final state. On a GPU that is
+//   one submit per batch and nothing for the host between iterations; the
+//   host keeps what is per stream and cheap (loss decisions, relocation,
+//   retraining) and says with the next batch whether each stream's candidate
+//   references become its references (it trusts the frame) or not.
+// - Single passes at host-computed patch maps (solve, residual_stats,
+//   update_reference): the kernels on their own, for tests, for the rare
+//   host-side checks of the loss logic, and as the reference the whole-frame
+//   path is tested against.
 //
 // Implementations: the CPU reference (backend/cpu_backend.h) and Vulkan
 // compute shaders (backend/vulkan/), which tests compare with each other.
 
+#include "geometry/camera.h"
+#include "model/face_geometry.h"
 #include "sfi/patch_maps.h"
 #include "track/trained_face.h"
 
@@ -27,6 +37,29 @@ struct ResidualStats {
   double reference_sq = 0;
 };
 
+// One stream's part of a whole-frame batch.
+struct FrameRequest {
+  int stream = 0;
+  State start = State::Zero();  // where the iterations start
+  // The stream's previous frame was trusted: the candidate references that
+  // frame's submit computed become the stream's references (eq. 11) before
+  // this frame is tracked. Ignored for a stream's first batch.
+  bool commit_reference = false;
+};
+
+// What a whole-frame batch gives back for one stream.
+struct FrameResult {
+  State state = State::Zero();  // after the last iteration, animation clamped (may be non-finite)
+  // SFI_1 against the references this frame used, at `state`, or at the
+  // request's start where `state` is not finite or its tz ≤ 0.
+  ResidualStats stats;
+};
+
+struct BatchSettings {
+  int iterations = 5;    // eq. 10 iterations per stage
+  float alpha = 0.99f;   // candidate x_ref = α·x_ref + (1−α)·x at the final state; 1: none
+};
+
 class TrackingBackend {
  public:
   virtual ~TrackingBackend() = default;
@@ -38,6 +71,23 @@ class TrackingBackend {
   virtual int add_stream(const TrainedFace& face) = 0;
   // Replaces a stream's stages and references after it was retrained.
   virtual void replace_stream(int stream, const TrainedFace& face);
+  // The person's mesh and camera, which the whole-frame path poses (the
+  // single passes take patch maps and never need them), and the size of the
+  // stream's frames, for which its frame buffers are made now.
+  virtual void set_geometry(int stream, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) = 0;
+  int add_stream(const TrainedFace& face, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) {
+    const int index = add_stream(face);
+    set_geometry(index, geometry, camera, frame_size);
+    return index;
+  }
+
+  // Where stream `stream`'s frame for the next submit can be written (8-bit
+  // grey, `size`: the stream's frame size): memory the backend reads
+  // without a copy (mapped device memory on Vulkan). Two such buffers per
+  // stream take turns, so a decoder can fill the next one while the device
+  // works on the current one. Hand the result to set_frame. Adding a stream
+  // may move them: take them after the streams are added.
+  virtual cv::Mat frame_buffer(int stream, cv::Size size) = 0;
   // The stream's current 8-bit grey frame; it must stay alive and unchanged
   // until the next set_frame for that stream.
   virtual void set_frame(int stream, const cv::Mat& grey) = 0;
@@ -54,6 +104,14 @@ class TrackingBackend {
                                 float alpha) = 0;
   // The stream's current reference of `sfi` (a copy; for tests and tools).
   virtual std::vector<float> reference(int stream, SfiKind sfi) const = 0;
+
+  // Tracks one frame of every stream in `batch` (each stream once, each with
+  // a frame set and its geometry); returns without waiting where the device
+  // can run on its own. One batch at a time: collect() before the next.
+  virtual void submit(std::span<const FrameRequest> batch, const BatchSettings& settings) = 0;
+  // Waits for the submitted batch; one result per request, in its order,
+  // valid until the next submit.
+  virtual std::span<const FrameResult> collect() = 0;
 };
 
 }  // namespace face

@@ -72,6 +72,14 @@ cv::Mat to_grey(const cv::Mat& frame) {
   return grey;
 }
 
+void to_grey(const cv::Mat& frame, cv::Mat& out) {
+  cv::Mat eight_bit = frame;
+  if (frame.depth() == CV_16U) frame.convertTo(eight_bit, CV_8U, 1.0 / 257.0);
+  else if (frame.depth() != CV_8U) throw std::runtime_error("unsupported frame pixel type");
+  if (eight_bit.channels() == 1) eight_bit.copyTo(out);
+  else cv::cvtColor(eight_bit, out, eight_bit.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+}
+
 AtomicVideoWriter::AtomicVideoWriter(std::filesystem::path target, double fps, cv::Size size, VideoCodec codec)
     : target_(std::move(target)), temporary_(temporary_path_for(target_)), size_(size) {
   quiet_ffmpeg();

@@ -42,6 +42,10 @@ class VideoReader {
 };
 
 cv::Mat to_grey(const cv::Mat& frame);
+// The same into `out`, in place when `out` already has the frame's size and
+// is 8-bit grey (a tracker's frame buffer): the decoder's output goes
+// straight where the tracker reads it.
+void to_grey(const cv::Mat& frame, cv::Mat& out);
 
 enum class VideoCodec { kH264, kMjpeg };
 

@@ -25,6 +25,11 @@ class FaceGeometry {
   // Width of the person's neutral face along model x (its extreme vertices).
   float face_width() const { return face_width_; }
 
+  // The person's neutral mesh and each tracked unit's dense displacements
+  // (model frame): what a device needs to pose the mesh itself.
+  const std::vector<Vec3>& neutral_vertices() const { return person_neutral_; }
+  const std::vector<Vec3>& animation_delta(int unit) const { return animation_delta_.at(unit); }
+
   // Deformed by the state's animation units; model frame, no pose.
   void vertices_in_model(const State& b, std::vector<Vec3>& out) const;
   void vertices_in_camera(const State& b, std::vector<Vec3>& out) const;

@@ -22,13 +22,20 @@ void compute_patch_maps(const SfiLayout& layout, std::span<const Vec3> vertices_
   for (size_t p = 0; p < layout.patches.size(); ++p) {
     const SfiPatch& patch = layout.patches[p];
     const auto& tri = layout.triangles[patch.triangle];
-    Eigen::Matrix<double, 2, 3> corners;
-    for (int k = 0; k < 3; ++k) corners.col(k) = image[tri[k]].cast<double>();
-    // In double: the result is well scaled, but M's entries are large for small triangles.
-    const Eigen::Matrix<float, 2, 3> a = (corners * patch.bary_from_sfi).cast<float>();
+    const Eigen::Matrix<float, 3, 2>& g = patch.bary_gradient;
     float* row = &out.table[p * kPatchMapFloats];
-    row[0] = a(0, 0); row[1] = a(0, 1); row[2] = a(0, 2); row[3] = facing[patch.triangle] ? 1.0f : 0.0f;
-    row[4] = a(1, 0); row[5] = a(1, 1); row[6] = a(1, 2); row[7] = 0.0f;
+    for (int axis = 0; axis < 2; ++axis) {
+      const float x0 = image[tri[0]][axis], x1 = image[tri[1]][axis], x2 = image[tri[2]][axis];
+      const float d_col = x0 * g(0, 0) + x1 * g(1, 0) + x2 * g(2, 0);
+      const float d_row = x0 * g(0, 1) + x1 * g(1, 1) + x2 * g(2, 1);
+      const float at_centroid = (x0 + x1 + x2) / 3.0f;
+      float* a = row + 4 * axis;
+      a[0] = d_col;
+      a[1] = d_row;
+      a[2] = at_centroid - d_col * patch.centroid.x() - d_row * patch.centroid.y();
+      a[3] = 0.0f;
+    }
+    row[3] = facing[patch.triangle] ? 1.0f : 0.0f;
   }
 }
 

@@ -23,7 +23,11 @@ struct PatchMaps {
 };
 
 // A triangle is visible when its outward normal points towards the camera
-// centre and it lies in front of the camera.
+// centre and it lies in front of the camera. Float, in the order of
+// shaders/pose.comp, which computes the same table on the device:
+//   a_0j = Σ_k u_k·G_kj,  a_02 = (u_0 + u_1 + u_2)/3 − a_00·c − a_01·r
+// for the triangle's image corners u_k, the patch's bary_gradient G and
+// centroid (c, r) (sfi/sfi_layout.h); the same for the second row with v_k.
 void compute_patch_maps(const SfiLayout& layout, std::span<const Vec3> vertices_in_camera,
                         const Camera& camera, PatchMaps& out);
 

@@ -48,6 +48,13 @@ SfiSpec paper_sfi_spec(SfiKind kind) {
   throw std::invalid_argument("unknown SFI kind");
 }
 
+void set_centroid_form(SfiPatch& patch) {
+  patch.bary_gradient = patch.bary_from_sfi.block<3, 2>(0, 0).cast<float>();
+  // The SFI corners are the columns of bary_from_sfi's inverse (rows col, row, 1).
+  const Eigen::Matrix3d corners = patch.bary_from_sfi.inverse();
+  patch.centroid = corners.block<2, 3>(0, 0).rowwise().mean().cast<float>();
+}
+
 SfiLayout build_sfi_layout(const CandideModel& model, const SfiSpec& spec) {
   if (spec.width <= 0 || spec.height <= 0 || spec.panels.empty())
     throw std::invalid_argument("SFI '" + spec.name + "' has no size or no panel");
@@ -131,6 +138,7 @@ SfiLayout build_sfi_layout(const CandideModel& model, const SfiSpec& spec) {
   for (size_t c = 0; c < candidates.size(); ++c) {
     if (pixels_of[c].empty()) continue;
     SfiPatch patch{candidates[c].triangle, candidates[c].bary_from_sfi, layout.pixel_count(), 0};
+    set_centroid_form(patch);
     const int patch_index = static_cast<int>(layout.patches.size());
     for (int pixel : pixels_of[c]) {
       layout.col.push_back(static_cast<float>(pixel % spec.width));

@@ -47,7 +47,16 @@ struct SfiPatch {
   // entries, and float rounding here would shift samples by ~1e-3 px.
   Eigen::Matrix3d bary_from_sfi;
   int begin = 0, end = 0;  // run of pixels [begin, end) in the SFI vector
+  // The same map as the per-iteration step uses it, in float on every
+  // backend (sfi/patch_maps.h): λ = (⅓ ⅓ ⅓)ᵀ + bary_gradient · ((col, row) − centroid),
+  // with `centroid` the triangle's centroid in SFI pixels. Taken about the
+  // centroid no large terms cancel, so float keeps samples within ~1e-5 px.
+  Eigen::Matrix<float, 3, 2> bary_gradient = Eigen::Matrix<float, 3, 2>::Zero();
+  Eigen::Vector2f centroid = Eigen::Vector2f::Zero();
 };
+
+// The patch's fields for the per-iteration step, from its SFI-space map.
+void set_centroid_form(SfiPatch& patch);
 
 struct SfiLayout {
   std::string name;

@@ -30,10 +30,17 @@ MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<Tracki
 int MultiTracker::add_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                              const cv::Mat& first_grey) {
   if (!b0.allFinite() || b0[kTz] <= 0.0f) throw std::invalid_argument("the initial state must be finite with tz > 0");
-  const TrainedFace face = train_face(geometry, camera, b0, first_grey, options_, *layouts_);
-  const int index = backend_->add_stream(face);
+  return add_trained_stream(geometry, camera, b0, first_grey.size(),
+                            train_face(geometry, camera, b0, first_grey, options_, *layouts_));
+}
+
+int MultiTracker::add_trained_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0,
+                                     cv::Size frame_size, const TrainedFace& face) {
+  if (!b0.allFinite() || b0[kTz] <= 0.0f) throw std::invalid_argument("the initial state must be finite with tz > 0");
+  if (pending_) throw std::logic_error("MultiTracker: a stream is added while frames are being tracked");
+  const int index = backend_->add_stream(face, geometry, camera, frame_size);
   if (index != stream_count()) throw std::logic_error("backend stream numbering disagrees with the tracker's");
-  Stream stream{geometry, camera, b0, face.training_seconds, first_grey.size(), b0[kTz], b0};
+  Stream stream{geometry, camera, b0, face.training_seconds, frame_size, b0[kTz], b0};
   streams_.push_back(std::move(stream));
   return index;
 }
@@ -66,67 +73,75 @@ std::vector<bool> MultiTracker::choose_starts(std::span<const cv::Mat> greys) {
 }
 
 std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
+  submit(greys);
+  return collect();
+}
+
+void MultiTracker::submit(std::span<const cv::Mat> greys) {
+  if (pending_) throw std::logic_error("MultiTracker::submit: collect() the previous frames first");
   if (greys.size() != streams_.size())
     throw std::invalid_argument("track() got " + std::to_string(greys.size()) + " frames for " +
                                 std::to_string(streams_.size()) + " streams");
-  std::vector<int> all(streams_.size());
-  std::iota(all.begin(), all.end(), 0);
-  for (int s : all) {
+  for (std::size_t s = 0; s < streams_.size(); ++s) {
     if (greys[s].size() != streams_[s].frame_size)
       throw std::invalid_argument("stream " + std::to_string(s) + "'s frame changed size from " +
                                   std::to_string(streams_[s].frame_size.width) + "×" +
                                   std::to_string(streams_[s].frame_size.height) + " to " +
                                   std::to_string(greys[s].cols) + "×" + std::to_string(greys[s].rows));
-    backend_->set_frame(s, greys[s]);
+    backend_->set_frame(static_cast<int>(s), greys[s]);
   }
-  const std::vector<bool> relocated = choose_starts(greys);
-  std::vector<State> start(streams_.size());
-  for (int s : all) start[s] = streams_[s].state;
-
-  std::vector<Eigen::VectorXf> deltas(streams_.size());
-  for (size_t stage = 0; stage < stages_.size(); ++stage) {
-    const std::vector<int>& params = stage_params_[stage];
-    for (int it = 0; it < options_.iterations; ++it) {
-      compute_maps(stages_[stage].sfi, all);
-      backend_->solve(static_cast<int>(stage), all, map_pointers_, deltas);
-      for (int s : all) {
-        State& b = streams_[s].state;
-        for (size_t k = 0; k < params.size(); ++k) b[params[k]] -= deltas[s][static_cast<Eigen::Index>(k)];
-        b = clamp_animation(b);
-      }
-    }
+  pending_greys_.assign(greys.begin(), greys.end());
+  relocated_ = choose_starts(greys);
+  requests_.resize(streams_.size());
+  for (std::size_t s = 0; s < streams_.size(); ++s) {
+    requests_[s].stream = static_cast<int>(s);
+    requests_[s].start = streams_[s].state;
+    requests_[s].commit_reference = streams_[s].trusted;
   }
+  backend_->submit(requests_, {options_.iterations, options_.alpha});
+  pending_ = true;
+}
 
+std::vector<TrackedFrame> MultiTracker::collect() {
+  if (!pending_) throw std::logic_error("MultiTracker::collect without submitted frames");
+  pending_ = false;
+  const std::span<const FrameResult> results = backend_->collect();
+  const auto pixels = static_cast<float>((*layouts_)[SfiKind::kPose].pixel_count());
   std::vector<TrackedFrame> out(streams_.size());
-  for (int s : all) {
-    out[s].state = streams_[s].state;
-    // A numeric fault: the residual is measured at the start instead.
-    if (!streams_[s].state.allFinite() || !(streams_[s].state[kTz] > 0.0f)) streams_[s].state = start[s];
-  }
-  const std::vector<SfiMatch> matches = match_references(SfiKind::kPose, all);
-  std::vector<int> trusted, suspects;
-  for (int s : all) {
-    TrackedFrame& t = out[s];
-    t.valid_fraction = matches[s].valid_fraction;
-    t.normalized_residual = matches[s].normalized_residual;
-    judge(s, t, relocated[s]);
-    if (t.success) trusted.push_back(s);
+  std::vector<int> suspects;
+  std::vector<State> start(streams_.size());
+  for (std::size_t i = 0; i < streams_.size(); ++i) {
+    const int s = static_cast<int>(i);
+    Stream& st = streams_[i];
+    start[i] = requests_[i].start;
+    TrackedFrame& t = out[i];
+    t.state = st.state = results[i].state;
+    // A numeric fault: the stream restarts where this frame started.
+    if (!st.state.allFinite() || !(st.state[kTz] > 0.0f)) st.state = start[i];
+    const SfiMatch m = match_of(results[i].stats, pixels);
+    t.valid_fraction = m.valid_fraction;
+    t.normalized_residual = m.normalized_residual;
+    judge(s, t, relocated_[i]);
+    // Eq. 11 only from frames we trust: a lost frame would teach x_ref the background.
+    st.trusted = t.success;
     // Found in place and still unlike the reference: maybe the face has changed.
-    if (relocated[s] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
+    if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
       suspects.push_back(s);
     else
-      streams_[s].mismatched_run = 0;
+      st.mismatched_run = 0;
   }
-  retrain_changed(suspects, start, greys, out);
-
-  // Eq. 11, only from frames we trust: a lost frame would teach x_ref the background.
-  if (options_.alpha < 1.0f && !trusted.empty()) {
-    for (SfiKind sfi : used_sfis_) {
-      compute_maps(sfi, trusted);
-      backend_->update_reference(sfi, trusted, map_pointers_, options_.alpha);
-    }
-  }
+  retrain_changed(suspects, start, pending_greys_, out);
   return out;
+}
+
+MultiTracker::SfiMatch MultiTracker::match_of(const ResidualStats& st, float pixels) {
+  SfiMatch m;
+  m.valid_fraction = static_cast<float>(st.valid) / pixels;
+  if (st.valid < 2) return m;
+  const double mean = st.reference_sum / st.valid;
+  const double variance = std::max(st.reference_sq / st.valid - mean * mean, 1e-12);
+  m.normalized_residual = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
+  return m;
 }
 
 std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, std::span<const int> which) {
@@ -135,15 +150,7 @@ std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, 
   backend_->residual_stats(sfi, which, map_pointers_, stats);
   const auto pixels = static_cast<float>((*layouts_)[sfi].pixel_count());
   std::vector<SfiMatch> out(streams_.size());
-  for (size_t i = 0; i < which.size(); ++i) {
-    const ResidualStats& st = stats[i];
-    SfiMatch& m = out[which[i]];
-    m.valid_fraction = static_cast<float>(st.valid) / pixels;
-    if (st.valid < 2) continue;
-    const double mean = st.reference_sum / st.valid;
-    const double variance = std::max(st.reference_sq / st.valid - mean * mean, 1e-12);
-    m.normalized_residual = static_cast<float>(std::sqrt(st.residual_sq / st.valid / variance));
-  }
+  for (size_t i = 0; i < which.size(); ++i) out[which[i]] = match_of(stats[i], pixels);
   return out;
 }
 
@@ -185,6 +192,7 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
     backend_->replace_stream(s, train_face(st.geometry, st.camera, start[s], greys[s], options_, *layouts_));
     st.state = st.last_good = start[s];
     st.lost_run = st.mismatched_run = 0;
+    st.trusted = false;  // the new reference is this frame's own
     ++st.retrains;
     out[s].retrained = true;
   }

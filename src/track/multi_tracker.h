@@ -1,9 +1,10 @@
 #pragma once
 // N independent face trackers advanced together, one frame per stream per
-// call, over one backend: each iteration stage is one backend call for all
-// streams, so a GPU backend covers every stream with one submit. The host
-// does the per-vertex work (posing meshes, patch maps, state updates) and
-// decides, per stream, whether a frame can be trusted (track/loss_check.h).
+// call, over one backend: a frame of every stream is one whole-frame batch
+// (backend/tracking_backend.h), so a GPU backend covers every iteration of
+// every stream with one submit. The host decides, per stream, whether a
+// frame can be trusted (track/loss_check.h), and tells the backend with the
+// next batch whether that frame's reference update (eq. 11) is kept.
 //
 // After a lost frame a stream restarts from its last trusted state, or from
 // where its relocator (a face detector) finds the face; when the face is found
@@ -34,12 +35,27 @@ class MultiTracker {
 
   // Trains on the stream's first frame (8-bit grey) at b0; returns its index.
   int add_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0, const cv::Mat& first_grey);
+  // A stream whose model was trained already (train_face on its first frame
+  // of `frame_size` at b0, with this tracker's options), e.g. on another
+  // thread, or shared by many benchmark streams.
+  int add_trained_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0, cv::Size frame_size,
+                         const TrainedFace& face);
 
   // Without one, a lost stream waits at its last trusted state for the face to return.
   void set_relocator(Relocator relocator) { relocator_ = std::move(relocator); }
 
   // greys[s] is stream s's next frame; every stream advances.
   std::vector<TrackedFrame> track(std::span<const cv::Mat> greys);
+
+  // track() in two halves, so that a caller can decode the next frames while
+  // the device works: submit() returns once the batch is on its way, and
+  // collect() waits for it and judges every stream's frame. The frames must
+  // stay alive and unchanged until collect() returns.
+  void submit(std::span<const cv::Mat> greys);
+  std::vector<TrackedFrame> collect();
+  // Where stream s's next frame can be decoded into without a copy (see
+  // TrackingBackend::frame_buffer); pass it to submit() in greys[s].
+  cv::Mat frame_buffer(int s, cv::Size size) { return backend_->frame_buffer(s, size); }
 
   int stream_count() const { return static_cast<int>(streams_.size()); }
   const State& state(int s) const { return streams_.at(s).state; }
@@ -62,6 +78,7 @@ class MultiTracker {
     int lost_run = 0;         // lost frames in a row
     int mismatched_run = 0;   // relocated frames in a row that still did not match
     int retrains = 0;
+    bool trusted = false;     // the last frame was trusted: its reference update is kept
   };
   // Where each stream starts this frame; true where its relocator found the face.
   std::vector<bool> choose_starts(std::span<const cv::Mat> greys);
@@ -70,6 +87,7 @@ class MultiTracker {
     float normalized_residual = INFINITY;  // rms(x − x_ref) / std(x_ref) over the valid pixels
     float valid_fraction = 0;              // of the SFI's pixels
   };
+  static SfiMatch match_of(const ResidualStats& stats, float pixels);
   // For the streams in `which`; indexed by stream (default entries elsewhere).
   std::vector<SfiMatch> match_references(SfiKind sfi, std::span<const int> which);
   // Marks stream s's frame lost or trusted and keeps its loss bookkeeping.
@@ -88,6 +106,11 @@ class MultiTracker {
   std::vector<std::vector<int>> stage_params_;
   std::vector<Stream> streams_;
   Relocator relocator_;
+  // Between submit() and collect(): the batch's frames, starts and restarts.
+  std::vector<cv::Mat> pending_greys_;
+  std::vector<FrameRequest> requests_;
+  std::vector<bool> relocated_;
+  bool pending_ = false;
   std::vector<PatchMaps> maps_;
   std::vector<const PatchMaps*> map_pointers_;
 };

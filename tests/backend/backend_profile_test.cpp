@@ -107,6 +107,7 @@ TEST_F(ProfileTest, HasAnEntryPerDispatchKindAndOneSamplePerFrame) {
   const vulkan::ProfileReport report = backend.profile();
   EXPECT_EQ(report.frames, kFrames);
   std::set<std::pair<std::string, int>> kinds;
+  std::uint64_t dispatches = 0;
   for (const vulkan::ShaderTimes& t : report.shaders) {
     SCOPED_TRACE(t.shader + " stage " + std::to_string(t.stage) + " " + t.sfi);
     kinds.insert({t.shader, t.stage});
@@ -116,14 +117,23 @@ TEST_F(ProfileTest, HasAnEntryPerDispatchKindAndOneSamplePerFrame) {
     EXPECT_LE(t.median_ms, t.max_ms);
     EXPECT_GE(t.total_ms, kFrames * t.min_ms * (1 - 1e-9));
     EXPECT_FALSE(t.sfi.empty());
-    const std::uint64_t per_frame = t.shader == "solve.comp" ? tracking.iterations : 1;
+    // A batch: per stage its commit, one step and one solve per iteration
+    // (and the first step of the frame), its candidate update; then the
+    // statistics and the results.
+    std::uint64_t per_frame = 1;
+    if (t.shader == "solve.comp") per_frame = tracking.iterations;
+    if (t.shader == "step.comp") per_frame = tracking.iterations + (t.stage == 0 ? 1 : 0);
     EXPECT_EQ(t.dispatches, per_frame * kFrames);
+    dispatches += t.dispatches;
   }
   const std::set<std::pair<std::string, int>> want = {
-      {"solve.comp", 0},  {"solve.comp", 1},  {"solve.comp", 2},
-      {"stats.comp", 0},  {"update_reference.comp", 0}, {"update_reference.comp", 1},
+      {"commit.comp", 0}, {"commit.comp", 1}, {"commit.comp", 2}, {"step.comp", 0}, {"step.comp", 1},
+      {"step.comp", 2},   {"solve.comp", 0},  {"solve.comp", 1},  {"solve.comp", 2}, {"stats.comp", 0},
+      {"finish.comp", 0}, {"update_reference.comp", 0}, {"update_reference.comp", 1},
       {"update_reference.comp", 2}};
   EXPECT_EQ(kinds, want);
+  EXPECT_EQ(report.submits, static_cast<std::uint64_t>(kFrames)) << "one submit per frame of every stream";
+  EXPECT_EQ(dispatches, 39u * kFrames);
   EXPECT_GT(report.frame_min_ms, 0.0);
   EXPECT_LE(report.frame_min_ms, report.frame_median_ms);
   EXPECT_LE(report.frame_median_ms, report.frame_max_ms);

@@ -51,7 +51,10 @@ class ProfileCli : public testing::ToolTest {
       EXPECT_LE(s.at("median_ms").get<double>(), s.at("max_ms").get<double>()) << s;
       EXPECT_GE(s.at("total_ms").get<double>(), s.at("max_ms").get<double>()) << s;
     }
-    EXPECT_EQ(shaders, (std::set<std::string>{"solve.comp", "stats.comp", "update_reference.comp"}));
+    EXPECT_EQ(shaders, (std::set<std::string>{"commit.comp", "step.comp", "solve.comp", "stats.comp", "finish.comp",
+                                              "update_reference.comp"}));
+    EXPECT_EQ(run.at("submits"), frames) << "one submit per frame";
+    EXPECT_EQ(run.at("dispatches_per_submit"), 39.0);
   }
 };
 

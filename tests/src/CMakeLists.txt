@@ -12,3 +12,7 @@ cca_add_test(thread_pool_test SOURCES thread_pool_test.cpp LIBS facetrack)
 cca_add_test(cpu_backend_threads_test SOURCES cpu_backend_threads_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
+# The CPU backend's whole frames against the single passes.
+cca_add_test(whole_frame_test SOURCES whole_frame_test.cpp
+             ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
+target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)

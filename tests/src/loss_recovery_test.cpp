@@ -214,14 +214,15 @@ TEST(LossRecovery, FaceLeavingTheFrameIsFlagged) {
   }
 }
 
-// The CPU backend, but returning NaN updates on request, as a numerical
-// blow-up would.
+// The CPU backend, but returning NaN updates and states on request, as a
+// numerical blow-up would.
 class FaultyBackend : public TrackingBackend {
  public:
   explicit FaultyBackend(std::shared_ptr<const SfiLayouts> layouts) : cpu_(std::move(layouts)) {}
   bool poison = false;
 
   std::string name() const override { return "faulty cpu"; }
+  using TrackingBackend::add_stream;  // and with its geometry
   int add_stream(const TrainedFace& face) override { return cpu_.add_stream(face); }
   void set_frame(int stream, const cv::Mat& grey) override { cpu_.set_frame(stream, grey); }
   void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
@@ -239,9 +240,24 @@ class FaultyBackend : public TrackingBackend {
     cpu_.update_reference(sfi, streams, maps, alpha);
   }
   std::vector<float> reference(int stream, SfiKind sfi) const override { return cpu_.reference(stream, sfi); }
+  void set_geometry(int stream, const FaceGeometry& geometry, const Camera& camera, cv::Size size) override {
+    cpu_.set_geometry(stream, geometry, camera, size);
+  }
+  cv::Mat frame_buffer(int stream, cv::Size size) override { return cpu_.frame_buffer(stream, size); }
+  void submit(std::span<const FrameRequest> batch, const BatchSettings& settings) override {
+    cpu_.submit(batch, settings);
+  }
+  std::span<const FrameResult> collect() override {
+    const std::span<const FrameResult> real = cpu_.collect();
+    results_.assign(real.begin(), real.end());
+    if (poison)
+      for (FrameResult& r : results_) r.state.setConstant(NAN);
+    return results_;
+  }
 
  private:
   CpuBackend cpu_;
+  std::vector<FrameResult> results_;
 };
 
 TEST(LossRecovery, NumericFaultKeepsTheLastGoodStateAndRecovers) {

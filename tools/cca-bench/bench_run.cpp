@@ -1,5 +1,7 @@
 #include "bench_run.h"
 
+#include "frame_feeder.h"
+
 #include "backend/cpu_backend.h"
 #include "backend/vulkan/vulkan_backend.h"
 #include "track/multi_tracker.h"
@@ -8,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <optional>
+#include <time.h>
 #include <cstdio>
 #include <stdexcept>
 
@@ -15,6 +19,12 @@ namespace face::tools {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double thread_cpu_seconds() {
+  timespec t{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) return 0.0;
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0;
@@ -71,32 +81,55 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
   r.device = vulkan ? vulkan->device().describe() : tracker.backend().name();  // "cpu (avx2, 2 threads)"
 
   double training = 0;
+  int trained = 0;
+  std::optional<TrainedFace> shared;
   for (int i = 0; i < s.streams; ++i) {
-    tracker.add_stream(*seq.geometry, seq.camera, seq.first_state, seq.greys[0]);
-    training += tracker.training_seconds(i);
+    if (!shared) {
+      shared = train_face(*seq.geometry, seq.camera, seq.first_state, seq.greys[0], s.tracker, *layouts);
+      training += shared->training_seconds;
+      ++trained;
+    }
+    tracker.add_trained_stream(*seq.geometry, seq.camera, seq.first_state, seq.greys[0].size(), *shared);
+    if (!s.share_training) shared.reset();
   }
-  r.training_s_per_stream = training / s.streams;
+  r.training_s_per_stream = training / trained;
 
   const int tracked = static_cast<int>(seq.greys.size()) - 1;
-  std::vector<cv::Mat> batch(s.streams);
+  const cv::Size size = seq.greys[0].size();
   auto frame_of = [&](int call) { return seq.greys[1 + call % tracked]; };
+  // Each call tracks the frames the feeder copied into the backend's frame
+  // buffers meanwhile; it fills the next buffers while the device works.
+  FrameFeeder feeder;
+  std::vector<cv::Mat> batch(s.streams), next(s.streams);
+  for (int i = 0; i < s.streams; ++i) batch[i] = tracker.frame_buffer(i, size);
+  feeder.start(frame_of(0), batch);
+  feeder.wait();
+  int lost = 0;
+  auto one_call = [&](int call) {
+    tracker.submit(batch);
+    for (int i = 0; i < s.streams; ++i) next[i] = tracker.frame_buffer(i, size);
+    feeder.start(frame_of(call + 1), next);
+    const std::vector<TrackedFrame> out = tracker.collect();
+    feeder.wait();
+    std::swap(batch, next);
+    return out;
+  };
   // Two untimed calls first: pipelines are compiled on first use.
   constexpr int kWarmup = 2;
-  for (int call = 0; call < kWarmup; ++call) {
-    std::fill(batch.begin(), batch.end(), frame_of(call));
-    tracker.track(batch);
-  }
+  for (int call = 0; call < kWarmup; ++call) one_call(call);
 
   std::vector<double> latency_ms;
-  int lost = 0;
   const std::clock_t cpu_start = std::clock();
+  const double thread_start = thread_cpu_seconds(), feeder_start = feeder.cpu_seconds();
   for (int call = kWarmup; call < kWarmup + s.frames; ++call) {
-    std::fill(batch.begin(), batch.end(), frame_of(call));
     const auto start = Clock::now();
-    const std::vector<TrackedFrame> out = tracker.track(batch);
+    const std::vector<TrackedFrame> out = one_call(call);
     latency_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     for (const TrackedFrame& t : out) lost += !t.success;
   }
+  const double tracked_frames = static_cast<double>(s.frames) * s.streams;
+  r.host_cpu_us_per_frame = 1e6 * (thread_cpu_seconds() - thread_start) / tracked_frames;
+  r.feeder_cpu_us_per_frame = 1e6 * (feeder.cpu_seconds() - feeder_start) / tracked_frames;
   r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / s.frames;
   double total_ms = 0;
   for (double t : latency_ms) total_ms += t;
@@ -111,8 +144,7 @@ BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
       vulkan->set_profiling(true);
       vulkan->reset_profile();
       for (int call = kWarmup + s.frames; call < kWarmup + s.frames + profiled; ++call) {
-        std::fill(batch.begin(), batch.end(), frame_of(call));
-        tracker.track(batch);
+        one_call(call);
         vulkan->end_profile_frame();
       }
       vulkan->set_profiling(false);

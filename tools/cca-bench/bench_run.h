@@ -34,9 +34,13 @@ struct BenchSettings {
   bool profile = true;      // Vulkan: device time per frame from timestamps on 10 extra, untimed frames
   std::uint32_t workgroup_size = 0, blocks = 0;
   std::string frame_layout = "auto";
+  // Train the first stream only and give every other stream a copy of its
+  // model (own memory, same values): start-up in seconds at thousands of
+  // streams, the same tracking work.
+  bool share_training = false;
 };
 
-// "Per frame" below is per track() call: one frame of every stream.
+// "Per frame" below is per track() call (one frame of every stream) unless it says "tracked frame".
 // host_ms_per_frame is the timed wall time per frame less device_ms_per_frame.
 struct BenchResult {
   std::string backend, device;
@@ -50,6 +54,13 @@ struct BenchResult {
   // Process CPU time (every thread, lavapipe's included) per timed frame: on
   // a loaded machine a steadier measure of the work than wall time.
   double cpu_ms_per_frame = 0;
+  // CPU time of the thread that calls the tracker (submit, collect, the
+  // host's decisions), per tracked frame of one stream: what the host pays
+  // for a frame whatever the device. The frames are copied into the
+  // backend's frame buffers by a feeder thread meanwhile, as a decoder
+  // would write them (feeder_cpu_us_per_frame).
+  double host_cpu_us_per_frame = 0;
+  double feeder_cpu_us_per_frame = 0;
   std::string shader_times;  // "solve.comp 12.3 ms, ..." (medians per frame) when profiled
   vulkan::ProfileReport profile;  // per shader and stage, over the profiled frames
 };

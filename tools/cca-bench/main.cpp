@@ -74,8 +74,10 @@ void print_row(const BenchResult& r) {
               static_cast<double>(r.bytes_per_stream_host) / 1024.0,
               static_cast<double>(r.bytes_per_stream_device) / 1024.0, r.training_s_per_stream,
               100.0 * r.lost_fraction);
-  std::printf("        CPU %.2f ms/frame (%.0f frames per CPU-second)%s%s\n", r.cpu_ms_per_frame,
-              r.cpu_ms_per_frame > 0 ? 1000.0 * r.streams / r.cpu_ms_per_frame : 0.0,
+  std::printf("        CPU %.2f ms/frame (%.0f frames per CPU-second), tracking thread %.2f µs and feeder %.2f µs "
+              "per tracked frame%s%s\n",
+              r.cpu_ms_per_frame, r.cpu_ms_per_frame > 0 ? 1000.0 * r.streams / r.cpu_ms_per_frame : 0.0,
+              r.host_cpu_us_per_frame, r.feeder_cpu_us_per_frame,
               r.shader_times.empty() ? "" : "; device ", r.shader_times.c_str());
   std::fflush(stdout);
 }
@@ -90,6 +92,8 @@ nlohmann::json to_json(const BenchResult& r, const Arguments& args) {
           {"host_ms_per_frame", r.host_ms_per_frame},
           {"device_ms_per_frame", r.device_ms_per_frame},
           {"cpu_ms_per_frame", r.cpu_ms_per_frame},
+          {"host_cpu_us_per_frame", r.host_cpu_us_per_frame},
+          {"feeder_cpu_us_per_frame", r.feeder_cpu_us_per_frame},
           {"bytes_per_stream_host", r.bytes_per_stream_host},
           {"bytes_per_stream_device", r.bytes_per_stream_device},
           {"training_s_per_stream", r.training_s_per_stream},
@@ -188,6 +192,8 @@ int main(int argc, char** argv) {
   face::tools::add_profile_option(app, args.profile_json)->excludes(no_profile);
   app.add_option("--workgroup-size", args.settings.workgroup_size, "Vulkan tuning: invocations per workgroup (0: auto)");
   app.add_option("--blocks", args.settings.blocks, "Vulkan tuning: workgroups per stream and pass (0: auto)");
+  app.add_flag("--share-training", args.settings.share_training,
+               "train the first stream only and copy its model to the others (start thousands of streams in seconds)");
   app.add_option("--frame-layout", args.settings.frame_layout, "Vulkan tuning: frames as auto, bytes, pairs or quads")
       ->capture_default_str()->check(CLI::IsMember({"auto", "bytes", "pairs", "quads"}));
   CCA_TOOL_MAIN(app, argc, argv, "cca-bench", [&] { return run(args); });

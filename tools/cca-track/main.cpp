@@ -17,6 +17,7 @@
 
 #include <iostream>
 #include <memory>
+#include <array>
 #include <optional>
 
 namespace {
@@ -31,13 +32,15 @@ struct Arguments {
   face::TrackerOptions tracker;
 };
 
-// One video being tracked: its reader, outputs and latest frame.
+// One video being tracked: its reader, outputs and the frames in flight
+// (the one being tracked and the one decoded meanwhile).
 struct Stream {
   std::string name;
   std::unique_ptr<face::VideoReader> video;
   std::unique_ptr<face::AtomicTextFile> csv;
   std::unique_ptr<face::AtomicVideoWriter> overlay;
-  cv::Mat frame, grey;
+  cv::Mat frame;  // the latest tracked frame (frame 0 at first)
+  std::array<cv::Mat, 2> bgr;
   bool ended = false;
   int frames = 0;
   int lost = 0;  // frames with success = 0
@@ -122,23 +125,46 @@ int run(const Arguments& args) {
 
   const int total = args.max_frames > 0 ? args.max_frames : streams[0].video->frame_count_hint();
   face::tools::Progress progress("cca-track", total);
-  std::vector<cv::Mat> greys(streams.size());
-  for (int index = 1; args.max_frames == 0 || index < args.max_frames; ++index) {
+  // Frame `index` of every stream into the tracker's frame buffers (and its
+  // BGR image into slot `slot` for the overlay); which streams still had one.
+  std::array<std::vector<cv::Mat>, 2> greys{std::vector<cv::Mat>(streams.size()), std::vector<cv::Mat>(streams.size())};
+  std::array<std::vector<bool>, 2> live{std::vector<bool>(streams.size()), std::vector<bool>(streams.size())};
+  auto decode = [&](int index, int slot) {
     bool any = false;
     for (size_t s = 0; s < streams.size(); ++s) {
       Stream& st = streams[s];
-      // A stream that has ended keeps its last frame so the others go on; its rows stop.
-      if (!st.ended && !st.video->read(st.frame)) st.ended = true;
-      if (!st.ended) st.grey = face::to_grey(st.frame);
-      greys[s] = st.grey.empty() ? face::to_grey(st.frame) : st.grey;
-      any = any || !st.ended;
+      cv::Mat& grey = greys[slot][s] = tracker.frame_buffer(static_cast<int>(s), st.frame.size());
+      if (args.max_frames > 0 && index >= args.max_frames) st.ended = true;
+      if (!st.ended && !st.video->read(st.bgr[slot])) st.ended = true;
+      live[slot][s] = !st.ended;
+      if (st.ended) {
+        // A stream that has ended keeps its last frame so the others go on
+        // (the other buffer holds it); its rows stop.
+        const cv::Mat& last = greys[1 - slot][s];
+        if (last.empty()) face::to_grey(st.frame, grey);
+        else last.copyTo(grey);
+        continue;
+      }
+      face::to_grey(st.bgr[slot], grey);
+      any = true;
     }
-    if (!any) break;
-    const std::vector<face::TrackedFrame> results = tracker.track(greys);
+    return any;
+  };
+  // While the device tracks one frame of every stream, the next is decoded.
+  int slot = 0;
+  bool more = decode(1, slot);
+  for (int index = 1; more; ++index) {
+    tracker.submit(greys[slot]);
+    more = decode(index + 1, 1 - slot);
+    const std::vector<face::TrackedFrame> results = tracker.collect();
     if (profile) profile->frame_done();
-    for (size_t s = 0; s < streams.size(); ++s)
-      if (!streams[s].ended) emit(s, results[s]);
+    for (size_t s = 0; s < streams.size(); ++s) {
+      if (!live[slot][s]) continue;
+      streams[s].frame = streams[s].bgr[slot];
+      emit(s, results[s]);
+    }
     progress.update(index + 1);
+    slot = 1 - slot;
   }
   progress.finish();
   if (profile) profile->finish(static_cast<int>(streams.size()));

@@ -23,6 +23,16 @@ VulkanBackend& profiled_backend(TrackingBackend& backend) {
   return *vulkan;
 }
 
+namespace {
+
+double dispatches_per_submit(const vulkan::ProfileReport& report) {
+  std::uint64_t dispatches = 0;
+  for (const vulkan::ShaderTimes& t : report.shaders) dispatches += t.dispatches;
+  return report.submits ? static_cast<double>(dispatches) / static_cast<double>(report.submits) : 0.0;
+}
+
+}  // namespace
+
 nlohmann::json profile_record(const vulkan::ProfileReport& report, const std::string& device, int streams) {
   nlohmann::json shaders = nlohmann::json::array();
   for (const vulkan::ShaderTimes& t : report.shaders)
@@ -39,6 +49,8 @@ nlohmann::json profile_record(const vulkan::ProfileReport& report, const std::st
           {"device", device},
           {"streams", streams},
           {"frames", report.frames},
+          {"submits", report.submits},
+          {"dispatches_per_submit", dispatches_per_submit(report)},
           {"frame",
            {{"min_ms", report.frame_min_ms},
             {"median_ms", report.frame_median_ms},
@@ -53,7 +65,8 @@ std::string profile_title(const std::string& tool, int streams) {
 
 void print_profile_table(std::ostream& out, const vulkan::ProfileReport& report, const std::string& title) {
   char line[160];
-  out << title << ": device ms per frame over " << report.frames << " frames\n";
+  out << title << ": device ms per frame over " << report.frames << " frames, " << report.submits << " submits ("
+      << dispatches_per_submit(report) << " dispatches per submit)\n";
   std::snprintf(line, sizeof line, "  %-22s %5s %-6s %8s %9s %9s %9s\n", "shader", "stage", "SFI", "disp/f", "min",
                 "median", "max");
   out << line;

@@ -5,7 +5,7 @@
 // JSON written whole or not at all. The JSON holds one record per profiled
 // run (cca-bench: one per stream count):
 //   {"tool": "cca-bench", "unit": "ms", "runs": [{"backend": "vulkan",
-//    "device": ..., "streams": 64, "frames": 10,
+//    "device": ..., "streams": 64, "frames": 10, "submits": 10, "dispatches_per_submit": 40,
 //    "frame": {"min_ms", "median_ms", "max_ms", "total_ms"},
 //    "shaders": [{"shader": "solve.comp", "stage": 0, "sfi": "SFI_1",
 //                 "dispatches", "frames", "min_ms", "median_ms", "max_ms", "total_ms"}, ...]}]}

@@ -8,6 +8,8 @@ add_library(facevk STATIC
   growable_buffer.cpp
   resident_streams.cpp
   shader_profile.cpp
+  stream_geometry.cpp
+  face_batch.cpp
   vulkan_backend.cpp
   vulkan_context.cpp
 )

@@ -8,10 +8,14 @@
 #include "backend/vulkan/frame_store.h"
 #include "backend/vulkan/resident_streams.h"
 #include "backend/vulkan/shader_profile.h"
+#include "backend/vulkan/stream_geometry.h"
 #include "backend/vulkan/vulkan_context.h"
+#include "backend/tracking_backend.h"
 #include "sfi/patch_maps.h"
 
+#include <optional>
 #include <span>
+#include <vector>
 
 namespace face::vulkan {
 
@@ -42,14 +46,47 @@ struct BackendState {
   // Workgroups per slot for a pass over an SFI of `pixels` pixels.
   std::uint32_t blocks_for(std::uint32_t pixels) const;
 
+  // The whole-frame path (face_batch.cpp): the batch entries and slot
+  // records into mapped memory, the batch command buffer re-recorded only
+  // when its shape changed, one submit; collect_batch() waits and reads.
+  void submit_batch(std::span<const FrameRequest> batch, const BatchSettings& settings);
+  std::span<const FrameResult> collect_batch();
+  // Throws std::logic_error while a batch runs (what `doing` needs is in use).
+  void check_idle(const char* doing) const;
+  // After a retrain: the stream's candidate belongs to its old model.
+  void forget_candidate(int stream);
+
   VulkanBackendOptions options;
   VulkanContext context;
   FacePipelines pipelines;
   ResidentStreams streams;
+  StreamGeometry geometry;
   FrameStore frames;
-  CallBuffers call;
+  CallBuffers call{false};
+  CallBuffers batch{true};
   BindingSets sets;
+  BindingSets batch_sets;
   ShaderProfile profile;
+  ShaderProfile batch_profile;
+
+ private:
+  // What the batch command buffer was recorded for.
+  struct Recording {
+    std::uint32_t slots = 0;
+    int iterations = -1;
+    float alpha = -1;
+    bool profiled = false;
+    auto operator<=>(const Recording&) const = default;
+  };
+  bool recording_stale(const Recording& wanted) const;
+  void record_batch(vkc::CommandBuffer& cmd, const Recording& r);
+  PipelineKey batch_key(shaders::Kernel kernel, int stage) const;
+
+  std::optional<Recording> recorded_;
+  bool shared_constants_set_ = false;
+  bool submitted_ = false;  // a batch waits for collect_batch()
+  std::vector<bool> has_candidate_;  // per stream: its last batch left candidate references
+  std::vector<FrameResult> results_;
 };
 
 }  // namespace face::vulkan

@@ -47,6 +47,7 @@ std::uint32_t BackendState::blocks_for(std::uint32_t pixels) const {
 }
 
 const float* BackendState::run_pass(const PassRequest& r) {
+  check_idle("a single pass");
   const StageShape& shape = streams.stages().at(r.stage);
   check_request(r, shape, streams.stream_count());
   const auto slots = static_cast<std::uint32_t>(r.streams.size());
@@ -74,7 +75,7 @@ const float* BackendState::run_pass(const PassRequest& r) {
     std::memcpy(tables + i * table_bytes, r.maps[i]->table.data(), table_bytes);
   }
 
-  const vkc::DescriptorSet& set = sets.get(r.stage, streams, frames, call);
+  const vkc::DescriptorSet& set = sets.get(r.stage);
   const bool bias = r.kernel == Kernel::kSolve;
   const PipelineKey key{r.kernel, shape.pixels, shape.patches, shape.params, out_vec4, bias, single_block};
   const vkc::ComputePipeline& pass = pipelines.get(key);
@@ -82,7 +83,7 @@ const float* BackendState::run_pass(const PassRequest& r) {
       sums && !single_block
           ? &pipelines.get({Kernel::kReduce, shape.pixels, shape.patches, shape.params, out_vec4, bias, false})
           : nullptr;
-  const shaders::FacePush push{slots, blocks, r.alpha, 0u};
+  const shaders::FacePush push{slots, blocks, r.alpha, 0u, 0u, 0u, 0u, 0u};
   const std::string& sfi = streams.layouts()[shape.sfi].name;
   // What a capture tool or a validation message shows for the dispatch.
   const std::string region = " · stage " + std::to_string(r.stage) + " (" + sfi + ") · " + std::to_string(slots) +

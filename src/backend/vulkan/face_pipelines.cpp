@@ -19,14 +19,18 @@ std::vector<vkc::Binding> face_bindings() {
           {FACE_BINDING_SLOTS, kTexel},      {FACE_BINDING_BIAS, kTexel},
           {FACE_BINDING_PARTIALS, kStorage}, {FACE_BINDING_DELTAS, kStorage},
           {FACE_BINDING_WARP_OUT, kStorage}, {FACE_BINDING_PIXELS, kTexel},
-          {FACE_BINDING_FRAME_WORDS, kTexel}};
+          {FACE_BINDING_FRAME_WORDS, kTexel}, {FACE_BINDING_PERSON, kTexel},
+          {FACE_BINDING_MESH, kTexel},       {FACE_BINDING_PATCH_TABLE, kTexel},
+          {FACE_BINDING_MAPS_OUT, kStorage}, {FACE_BINDING_STATES, kStorage},
+          {FACE_BINDING_BATCH, kStorage},    {FACE_BINDING_RESULTS, kStorage},
+          {FACE_BINDING_CANDIDATE, kStorage}};
 }
 
 std::array<vkc::ShaderModule, shaders::kKernelCount> make_modules(const vkc::Device& device) {
   using shaders::Kernel;
   auto module = [&](Kernel k) { return vkc::ShaderModule(device, shaders::spirv(k), shaders::kernel_name(k)); };
-  return {module(Kernel::kSolve), module(Kernel::kStats), module(Kernel::kReduce),
-          module(Kernel::kUpdateReference), module(Kernel::kWarp)};
+  return {module(Kernel::kSolve),  module(Kernel::kStats),  module(Kernel::kReduce), module(Kernel::kUpdateReference),
+          module(Kernel::kWarp),   module(Kernel::kStep),   module(Kernel::kCommit), module(Kernel::kFinish)};
 }
 
 }  // namespace
@@ -38,14 +42,14 @@ FacePipelines::FacePipelines(const vkc::Device& device, std::uint32_t workgroup_
       set_layout_(device, face_bindings(), "face set layout"),
       layout_(device, set_layout_, sizeof(shaders::FacePush), "face pipeline layout"),
       modules_(make_modules(device)) {
-  static_assert(FACE_BINDING_COUNT == 11, "face_bindings() lists every binding");
+  static_assert(FACE_BINDING_COUNT == 19, "face_bindings() lists every binding");
   if (frame_layout == FrameLayout::kAuto) throw std::invalid_argument("the pipelines need a chosen frame layout");
 }
 
 const vkc::ComputePipeline& FacePipelines::get(const PipelineKey& key) {
   auto found = pipelines_.find(key);
   if (found != pipelines_.end()) return *found->second;
-  const std::vector<vkc::SpecConstant> constants = {
+  std::vector<vkc::SpecConstant> constants = {
       vkc::SpecConstant::u32(FACE_SPEC_WORKGROUP_SIZE, workgroup_size_),
       vkc::SpecConstant::u32(FACE_SPEC_PIXEL_COUNT, key.pixel_count),
       vkc::SpecConstant::u32(FACE_SPEC_PATCH_COUNT, key.patch_count),
@@ -56,10 +60,15 @@ const vkc::ComputePipeline& FacePipelines::get(const PipelineKey& key) {
                              : frame_layout_ == FrameLayout::kPairs ? FACE_FRAMES_PAIRS
                                                                     : FACE_FRAMES_BYTES),
       vkc::SpecConstant::boolean(FACE_SPEC_ADD_BIAS, key.add_bias),
-      vkc::SpecConstant::boolean(FACE_SPEC_SINGLE_BLOCK, key.single_block)};
+      vkc::SpecConstant::boolean(FACE_SPEC_SINGLE_BLOCK, key.single_block),
+      vkc::SpecConstant::u32(FACE_SPEC_MAPS_STRIDE, key.maps_stride ? key.maps_stride : key.patch_count),
+      vkc::SpecConstant::u32(FACE_SPEC_MAPS_OFFSET, key.maps_offset),
+      vkc::SpecConstant::boolean(FACE_SPEC_TO_CANDIDATE, key.to_candidate)};
+  constants.insert(constants.end(), shared_constants_.begin(), shared_constants_.end());
   const std::string name = std::string(shaders::kernel_name(key.kernel)) +
                            " pipeline n=" + std::to_string(key.pixel_count) +
-                           " p=" + std::to_string(key.param_count) + (key.single_block ? " single" : "");
+                           " p=" + std::to_string(key.param_count) + (key.single_block ? " single" : "") +
+                           (key.maps_stride ? " batch" : "") + (key.to_candidate ? " candidate" : "");
   auto pipeline = std::make_unique<vkc::ComputePipeline>(device_, layout_, modules_[static_cast<int>(key.kernel)],
                                                          constants, name);
   return *pipelines_.emplace(key, std::move(pipeline)).first->second;

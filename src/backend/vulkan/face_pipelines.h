@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <vector>
 
 namespace face::vulkan {
 
@@ -29,6 +30,11 @@ struct PipelineKey {
   std::uint32_t out_vec4 = 1;
   bool add_bias = false;
   bool single_block = false;
+  // Where the SFI's maps are in FACE_BINDING_PATCH_MAPS: 0 stride means the
+  // single passes' table (stride patch_count, offset 0).
+  std::uint32_t maps_stride = 0;
+  std::uint32_t maps_offset = 0;
+  bool to_candidate = false;
   auto operator<=>(const PipelineKey&) const = default;
 };
 
@@ -39,6 +45,9 @@ class FacePipelines {
   const vkc::DescriptorSetLayout& set_layout() const { return set_layout_; }
   const vkc::PipelineLayout& layout() const { return layout_; }
   const vkc::ComputePipeline& get(const PipelineKey& key);
+  // The specialization constants every pipeline gets from here on (the mesh
+  // and the SFI directory of the whole-frame path, stream_geometry.h).
+  void set_shared_constants(std::vector<vkc::SpecConstant> constants) { shared_constants_ = std::move(constants); }
   std::uint32_t workgroup_size() const { return workgroup_size_; }
   FrameLayout frame_layout() const { return frame_layout_; }
 
@@ -50,6 +59,7 @@ class FacePipelines {
   vkc::PipelineLayout layout_;
   std::array<vkc::ShaderModule, shaders::kKernelCount> modules_;
   std::map<PipelineKey, std::unique_ptr<vkc::ComputePipeline>> pipelines_;
+  std::vector<vkc::SpecConstant> shared_constants_;
 };
 
 }  // namespace face::vulkan

@@ -75,15 +75,39 @@ VkFormat FrameStore::texel_format() const {
 
 void FrameStore::add_stream() { frames_.emplace_back(); }
 
+namespace {
+
+void check_frame_size(int cols, int rows) {
+  if (cols < 2 || rows < 2 || cols > 0xFFFF || rows > 0xFFFF)
+    throw std::invalid_argument("frame of " + std::to_string(cols) + "×" + std::to_string(rows) +
+                                " pixels: the Vulkan backend needs 2 to 65535 pixels on each side");
+}
+
+}  // namespace
+
 void FrameStore::set(int stream, const cv::Mat& grey) {
   if (grey.type() != CV_8UC1) throw std::invalid_argument("the tracker needs 8-bit grey frames");
-  if (grey.cols < 2 || grey.rows < 2 || grey.cols > 0xFFFF || grey.rows > 0xFFFF)
-    throw std::invalid_argument("frame of " + std::to_string(grey.cols) + "×" + std::to_string(grey.rows) +
-                                " pixels: the Vulkan backend needs 2 to 65535 pixels on each side");
+  check_frame_size(grey.cols, grey.rows);
   Frame& frame = frames_.at(stream);
   if (grey.cols != frame.width || grey.rows != frame.height) relayout_ = true;
   frame.grey = grey;
   frame.dirty = true;
+}
+
+cv::Mat FrameStore::next_buffer(VulkanContext& context, int stream, cv::Size size) {
+  check_frame_size(size.width, size.height);
+  Frame& frame = frames_.at(stream);
+  if (size.width != frame.width || size.height != frame.height) {
+    frame.grey.release();  // a frame of the old size is no longer the stream's
+    frame.width = size.width;
+    frame.height = size.height;
+    relayout_ = true;
+  }
+  if (relayout_) relayout(context);
+  if (layout_ == FrameLayout::kBytes) return cv::Mat(size, CV_8UC1, region_data(frame, next_));
+  cv::Mat& host = frame.host[next_];
+  host.create(size, CV_8UC1);
+  return host;
 }
 
 std::uint64_t FrameStore::region_bytes(int width, int height) const {
@@ -95,46 +119,74 @@ std::uint64_t FrameStore::region_bytes(int width, int height) const {
   }
 }
 
-void FrameStore::copy_in(Frame& frame) const {
-  std::byte* base = buffer_.buffer().bytes().data() + frame.offset;
+std::uint8_t* FrameStore::region_data(const Frame& frame, int region) const {
+  return reinterpret_cast<std::uint8_t*>(buffer_.buffer().bytes().data() + frame.offset[region]);
+}
+
+void FrameStore::copy_in(Frame& frame, int region) const {
+  std::byte* base = buffer_.buffer().bytes().data() + frame.offset[region];
   if (layout_ == FrameLayout::kQuads) {
     build_quads(frame.grey, base);
   } else {
     copy_rows(frame.grey, base);
     if (layout_ == FrameLayout::kPairs) copy_rows(frame.grey, base + frame.pair_shift);
   }
-  frame.dirty = false;
+}
+
+void FrameStore::relayout(VulkanContext& context) {
+  // Frames that live in the buffer about to move (decoded in place) are
+  // kept in host memory until they are copied into their new place.
+  if (buffer_.allocated()) {
+    const std::byte* lo = buffer_.buffer().bytes().data();
+    const std::byte* hi = lo + buffer_.capacity();
+    for (Frame& f : frames_) {
+      const auto* data = reinterpret_cast<const std::byte*>(f.grey.data);
+      if (!f.grey.empty() && data >= lo && data < hi) f.grey = f.grey.clone();
+    }
+  }
+  std::uint64_t end = 0;
+  for (Frame& f : frames_) {
+    if (!f.grey.empty()) {
+      f.width = f.grey.cols;
+      f.height = f.grey.rows;
+    }
+    f.pair_shift = layout_ == FrameLayout::kPairs ? pair_shift_for(frame_bytes(f.width, f.height)) : 0u;
+    for (std::uint64_t& offset : f.offset) {
+      offset = end;
+      end += (region_bytes(f.width, f.height) + 3u) / 4u * 4u;  // pairs need even bases
+    }
+    f.current = -1;
+    f.dirty = !f.grey.empty();
+  }
+  if (end > 0xFFFFFFFFull) throw std::length_error("the streams' frames need more than 4 GiB");
+  buffer_.reserve(context, std::max<std::uint64_t>(end, 4), false);
+  relayout_ = false;
 }
 
 void FrameStore::flush(VulkanContext& context) {
-  if (relayout_) {
-    std::uint64_t end = 0;
-    for (Frame& f : frames_) {
-      f.width = f.grey.cols;
-      f.height = f.grey.rows;
-      f.offset = end;
-      f.pair_shift = layout_ == FrameLayout::kPairs ? pair_shift_for(frame_bytes(f.width, f.height)) : 0u;
-      end += (region_bytes(f.width, f.height) + 3u) / 4u * 4u;  // pairs need even bases
-      f.dirty = !f.grey.empty();
-    }
-    if (end > 0xFFFFFFFFull) throw std::length_error("the streams' frames need more than 4 GiB");
-    buffer_.reserve(context, std::max<std::uint64_t>(end, 4), false);
-    relayout_ = false;
+  if (relayout_) relayout(context);
+  for (Frame& f : frames_) {
+    if (!f.dirty) continue;
+    // Decoded in place (next_buffer): already where the batch reads it.
+    const bool in_place = layout_ == FrameLayout::kBytes && f.grey.data == region_data(f, next_) &&
+                          f.grey.isContinuous();
+    if (!in_place) copy_in(f, next_);
+    f.current = next_;
+    f.dirty = false;
   }
-  for (Frame& f : frames_)
-    if (f.dirty) copy_in(f);
 }
 
 std::uint64_t FrameStore::bytes(int stream) const {
   const Frame& f = frames_.at(stream);
-  return region_bytes(f.grey.cols, f.grey.rows);
+  return 2 * region_bytes(f.width, f.height);
 }
 
 shaders::FaceSlot FrameStore::slot(int stream) const {
   const Frame& f = frames_.at(stream);
-  if (f.grey.empty() || relayout_)
+  if (f.grey.empty() || f.current < 0 || f.dirty || relayout_)
     throw std::logic_error("stream " + std::to_string(stream) + " has no frame on the device (set_frame, then flush)");
-  const auto base = static_cast<std::uint32_t>(layout_ == FrameLayout::kQuads ? f.offset / 4 : f.offset);
+  const std::uint64_t offset = f.offset[f.current];
+  const auto base = static_cast<std::uint32_t>(layout_ == FrameLayout::kQuads ? offset / 4 : offset);
   return {base, static_cast<std::uint32_t>(f.width) | static_cast<std::uint32_t>(f.height) << 16, f.pair_shift, 0u};
 }
 

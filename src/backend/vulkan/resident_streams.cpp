@@ -10,11 +10,6 @@ namespace {
 
 constexpr VkDeviceSize kTexel = 4 * sizeof(float);
 
-template <typename T>
-std::span<const std::byte> bytes_of(const std::vector<T>& v) {
-  return std::as_bytes(std::span<const T>(v));
-}
-
 // The stage's model rows for one stream, as FACE_BINDING_MODEL holds them.
 std::vector<float> model_rows(const StageShape& shape, const Eigen::MatrixXf& g, const std::vector<float>& reference) {
   const std::size_t stride = 4 * shape.texels;
@@ -85,15 +80,21 @@ void ResidentStreams::define_stages(const TrainedFace& face) {
       if (other.sfi == stage.sfi)
         throw std::invalid_argument("the Vulkan backend keeps x_ref in the model rows of the one stage that samples " +
                                     layout.name + "; this variant samples it in two stages");
+    for (std::size_t k = 1; k < stage.params.size(); ++k)
+      if (stage.params[k] != stage.params[0] + static_cast<int>(k))
+        throw std::invalid_argument("the Vulkan backend needs each stage's state entries to be contiguous");
     const StageShape shape{stage.sfi, params, shaders::model_texels(params), (params + 3) / 4,
                            static_cast<std::uint32_t>(layout.pixel_count()),
-                           static_cast<std::uint32_t>(layout.patches.size())};
+                           static_cast<std::uint32_t>(layout.patches.size()),
+                           static_cast<std::uint32_t>(stage.params[0])};
     // Streams share these buffers (stream s from texel s · pixels · texels): the name says what, not whose.
     const std::string stage_name = "stage " + std::to_string(stages_.size()) + " (" + layout.name + ")";
     stages_.push_back(shape);
     model_.emplace_back(vkc::kUniformTexelBuffer | vkc::kStorageTexelBuffer, vkc::MemoryKind::kDeviceLocal,
                         stage_name + " G and x_ref, all streams");
     bias_.emplace_back(vkc::kUniformTexelBuffer, vkc::MemoryKind::kDeviceLocal, stage_name + " bias, all streams");
+    candidate_.emplace_back(vkc::kStorageBuffer, vkc::MemoryKind::kDeviceLocal,
+                            stage_name + " candidate x_ref, all streams");
   }
 }
 
@@ -105,7 +106,9 @@ void ResidentStreams::check_matches(const TrainedFace& face) const {
   for (std::size_t k = 0; k < stages_.size(); ++k) {
     const LinearStage& stage = face.stages[k];
     const StageShape& shape = stages_[k];
-    if (stage.sfi != shape.sfi || stage.params.size() != shape.params) fail("stage " + std::to_string(k) + " differs");
+    if (stage.sfi != shape.sfi || stage.params.size() != shape.params ||
+        stage.params[0] != static_cast<int>(shape.param_first))
+      fail("stage " + std::to_string(k) + " differs");
     if (stage.regression.G.rows() != shape.pixels || stage.regression.G.cols() != shape.params)
       fail("G of stage " + std::to_string(k) + " has the wrong size");
     if (face.reference[static_cast<int>(shape.sfi)].size() != shape.pixels)
@@ -141,6 +144,7 @@ void ResidentStreams::upload(int stream, const TrainedFace& face, bool grow) {
     if (grow) {
       model_[k].reserve(context_, (s + 1) * model_bytes, true);
       bias_[k].reserve(context_, (s + 1) * bias_bytes, true);
+      candidate_[k].reserve(context_, (s + 1) * shape.pixels * sizeof(float), true);
     }
     rows.push_back(model_rows(shape, face.stages[k].regression.G, face.reference[static_cast<int>(shape.sfi)]));
     uploads.push_back({&model_[k].buffer(), s * model_bytes, bytes_of(rows.back())});
@@ -176,7 +180,8 @@ std::vector<float> ResidentStreams::download_reference(int stream, SfiKind sfi) 
 
 std::uint64_t ResidentStreams::bytes_per_stream() const {
   std::uint64_t bytes = 0;
-  for (const StageShape& shape : stages_) bytes += (std::uint64_t(shape.pixels) * shape.texels + shape.out_vec4) * kTexel;
+  for (const StageShape& shape : stages_)
+    bytes += (std::uint64_t(shape.pixels) * shape.texels + shape.out_vec4) * kTexel + shape.pixels * sizeof(float);
   return bytes;
 }
 

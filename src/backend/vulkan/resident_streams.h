@@ -22,6 +22,7 @@ struct StageShape {
   std::uint32_t out_vec4 = 0;  // ceil(params / 4): vec4 results per slot
   std::uint32_t pixels = 0;
   std::uint32_t patches = 0;
+  std::uint32_t param_first = 0;  // the stage's state entries are param_first .. + params − 1
 };
 
 class ResidentStreams {
@@ -43,6 +44,8 @@ class ResidentStreams {
   const GrowableBuffer& pixels(SfiKind sfi) const { return pixels_[static_cast<int>(sfi)]; }
   const GrowableBuffer& model(int stage) const { return model_.at(stage); }
   const GrowableBuffer& bias(int stage) const { return bias_.at(stage); }
+  // The stage's candidate references of a batch (FACE_BINDING_CANDIDATE).
+  const GrowableBuffer& candidate(int stage) const { return candidate_.at(stage); }
 
   std::vector<float> download_reference(int stream, SfiKind sfi);
   // Device bytes per stream (model rows and bias; the pixel words are shared).
@@ -58,7 +61,7 @@ class ResidentStreams {
   std::shared_ptr<const SfiLayouts> layouts_;
   std::vector<GrowableBuffer> pixels_;  // per SfiKind
   std::vector<StageShape> stages_;
-  std::vector<GrowableBuffer> model_, bias_;
+  std::vector<GrowableBuffer> model_, bias_, candidate_;
   int streams_ = 0;
 };
 

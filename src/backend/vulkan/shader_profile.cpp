@@ -4,6 +4,7 @@
 #include "vk/error.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace face::vulkan {
 namespace {
@@ -27,12 +28,15 @@ Spread spread_of(std::vector<double> values) {
 
 }  // namespace
 
-ShaderProfile::ShaderProfile(const vkc::Device& device, bool enabled) : device_(device) { set_enabled(enabled); }
+ShaderProfile::ShaderProfile(const vkc::Device& device, bool enabled, std::uint32_t max_dispatches)
+    : device_(device), max_dispatches_(max_dispatches) {
+  set_enabled(enabled);
+}
 
 void ShaderProfile::set_enabled(bool enabled) {
   enabled_ = enabled;
   if (!enabled || pool_ || device_.timestamp_valid_bits() == 0) return;
-  pool_.emplace(device_, 2 * kMaxDispatches, "face shader timestamps");
+  pool_.emplace(device_, 2 * max_dispatches_, "face shader timestamps");
   if (!pool_->supported()) pool_.reset();
 }
 
@@ -43,7 +47,7 @@ void ShaderProfile::begin(vkc::CommandBuffer& cmd) {
 
 void ShaderProfile::before(vkc::CommandBuffer& cmd, shaders::Kernel kernel, int stage, const std::string& sfi) {
   if (!active()) return;
-  if (pending_.size() >= kMaxDispatches)
+  if (pending_.size() >= max_dispatches_)
     vkc::fail(vkc::ErrorKind::kInvalidArgument, "more dispatches in one call than the profiler has queries for");
   // Bottom of pipe: the timestamp is written once every earlier command has completed.
   cmd.write_timestamp(*pool_, 2 * static_cast<std::uint32_t>(pending_.size()), VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
@@ -57,6 +61,7 @@ void ShaderProfile::after(vkc::CommandBuffer& cmd) {
 }
 
 void ShaderProfile::collect() {
+  if (!pending_.empty()) ++current_submits_;
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     const auto first = static_cast<std::uint32_t>(2 * i);
     const double ms = pool_->elapsed_ns(first, first + 1).value_or(0.0) * 1e-6;
@@ -66,7 +71,6 @@ void ShaderProfile::collect() {
     s.current_ms += ms;
     current_frame_ms_ += ms;
   }
-  pending_.clear();
 }
 
 void ShaderProfile::end_frame() {
@@ -79,11 +83,13 @@ void ShaderProfile::end_frame() {
   }
   frame_ms_.push_back(current_frame_ms_);
   current_frame_ms_ = 0;
+  submits_ += std::exchange(current_submits_, 0);
 }
 
 ProfileReport ShaderProfile::report() const {
   ProfileReport r;
   r.frames = static_cast<int>(frame_ms_.size());
+  r.submits = submits_;
   for (const auto& [key, s] : series_) {
     if (s.frame_ms.empty()) continue;
     const Spread t = spread_of(s.frame_ms);
@@ -100,6 +106,7 @@ ProfileReport ShaderProfile::report() const {
 
 void ShaderProfile::reset() {
   series_.clear();
+  submits_ = current_submits_ = 0;
   frame_ms_.clear();
   current_frame_ms_ = 0;
 }

@@ -33,6 +33,7 @@ struct ShaderTimes {
 
 struct ProfileReport {
   int frames = 0;  // end_frame() calls since the last reset
+  std::uint64_t submits = 0;  // profiled command buffers (calls) in those frames
   std::vector<ShaderTimes> shaders;  // in kernel order, then by stage
   // All dispatches of a frame together.
   double frame_min_ms = 0, frame_median_ms = 0, frame_max_ms = 0, total_ms = 0;
@@ -40,17 +41,22 @@ struct ProfileReport {
 
 class ShaderProfile {
  public:
-  ShaderProfile(const vkc::Device& device, bool enabled);
+  // `max_dispatches`: the most dispatches one call (command buffer) records.
+  ShaderProfile(const vkc::Device& device, bool enabled, std::uint32_t max_dispatches = 8);
 
   void set_enabled(bool enabled);
   bool active() const { return enabled_ && pool_.has_value(); }
   void begin(vkc::CommandBuffer& cmd);  // resets the queries at the start of a call
   void before(vkc::CommandBuffer& cmd, shaders::Kernel kernel, int stage, const std::string& sfi);
   void after(vkc::CommandBuffer& cmd);
-  void collect();    // after the call's fence: adds its timestamps to the current frame
+  // After the call's fence: adds its timestamps to the current frame. The
+  // dispatch list stays until the next begin(), so that a command buffer
+  // recorded once and submitted again is collected again.
+  void collect();
   void end_frame();  // closes the current frame (a frame without dispatches still counts)
 
   ProfileReport report() const;
+  bool has_frames() const { return !frame_ms_.empty(); }
   void reset();
 
  private:
@@ -71,13 +77,14 @@ class ShaderProfile {
     std::vector<double> frame_ms;
   };
 
-  static constexpr std::uint32_t kMaxDispatches = 8;
   const vkc::Device& device_;
+  std::uint32_t max_dispatches_;
   bool enabled_ = false;
   std::optional<vkc::TimestampQueryPool> pool_;  // made when first enabled; none without timestamps
   std::vector<Pending> pending_;
   std::map<Key, Series> series_;
   std::vector<double> frame_ms_;  // all dispatches of each closed frame
+  std::uint64_t submits_ = 0, current_submits_ = 0;
   double current_frame_ms_ = 0;
 };
 

@@ -65,11 +65,16 @@ BackendState::BackendState(std::shared_ptr<const SfiLayouts> layouts, const Vulk
       context(options),
       pipelines(context.device(), choose_workgroup_size(options, context.device()),
                 choose_frame_layout(options)),
-      streams(context, std::move(layouts)),
+      streams(context, layouts),
+      geometry(context, layouts),
       frames(pipelines.frame_layout()),
-      sets(context.device(), pipelines),
-      profile(context.device(), options.profile) {
+      sets(context.device(), pipelines, streams, geometry, frames, call, "single passes"),
+      batch_sets(context.device(), pipelines, streams, geometry, frames, batch, "batches"),
+      profile(context.device(), options.profile),
+      // A batch: commit, the first step, 2 per iteration, statistics, finish, candidates.
+      batch_profile(context.device(), options.profile, 96) {
   call.allocate(context);
+  batch.allocate(context);
   vkc::log_line(options.log, "face backend: workgroup " + std::to_string(pipelines.workgroup_size()) +
                                  ", frames as " + frame_layout_name(pipelines.frame_layout()) + ", quirks " +
                                  context.device().quirks().describe());
@@ -91,18 +96,45 @@ VulkanBackend::VulkanBackend(std::shared_ptr<const SfiLayouts> layouts, const Vu
 VulkanBackend::~VulkanBackend() = default;
 
 int VulkanBackend::add_stream(const TrainedFace& face) {
+  state_->check_idle("adding a stream");
   const int index = state_->streams.add_stream(face);
   state_->frames.add_stream();
   return index;
 }
 
-void VulkanBackend::replace_stream(int stream, const TrainedFace& face) { state_->streams.replace_stream(stream, face); }
+void VulkanBackend::replace_stream(int stream, const TrainedFace& face) {
+  state_->check_idle("retraining a stream");
+  state_->streams.replace_stream(stream, face);
+  state_->forget_candidate(stream);
+}
+
+void VulkanBackend::set_geometry(int stream, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) {
+  state_->check_idle("setting a stream's geometry");
+  if (stream < 0 || stream >= state_->streams.stream_count())
+    throw std::out_of_range("no stream " + std::to_string(stream) + " in the Vulkan backend");
+  state_->geometry.set(stream, geometry, camera);
+  state_->frames.next_buffer(state_->context, stream, frame_size);  // makes its regions now
+}
+
+cv::Mat VulkanBackend::frame_buffer(int stream, cv::Size size) {
+  if (stream < 0 || stream >= state_->streams.stream_count())
+    throw std::out_of_range("no stream " + std::to_string(stream) + " in the Vulkan backend");
+  return state_->frames.next_buffer(state_->context, stream, size);
+}
 
 void VulkanBackend::set_frame(int stream, const cv::Mat& grey) {
   if (stream < 0 || stream >= state_->streams.stream_count())
     throw std::out_of_range("no stream " + std::to_string(stream) + " in the Vulkan backend");
   state_->frames.set(stream, grey);
 }
+
+void VulkanBackend::submit(std::span<const FrameRequest> batch, const BatchSettings& settings) {
+  state_->submit_batch(batch, settings);
+}
+
+std::span<const FrameResult> VulkanBackend::collect() { return state_->collect_batch(); }
+
+std::uint64_t VulkanBackend::submit_count() const { return state_->context.submit_count(); }
 
 void VulkanBackend::solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                           std::span<Eigen::VectorXf> deltas) {
@@ -161,10 +193,28 @@ std::uint64_t VulkanBackend::validation_message_count() const { return state_->c
 std::uint32_t VulkanBackend::workgroup_size() const { return state_->pipelines.workgroup_size(); }
 FrameLayout VulkanBackend::frame_layout() const { return state_->pipelines.frame_layout(); }
 
-vulkan::ProfileReport VulkanBackend::profile() const { return state_->profile.report(); }
-void VulkanBackend::reset_profile() { state_->profile.reset(); }
-void VulkanBackend::set_profiling(bool on) { state_->profile.set_enabled(on); }
-void VulkanBackend::end_profile_frame() { state_->profile.end_frame(); }
+vulkan::ProfileReport VulkanBackend::profile() const {
+  // A tracker's frames are batches; the single passes only show up in tests
+  // and in the rare checks of a lost stream.
+  if (!state_->batch_profile.has_frames()) return state_->profile.report();
+  vulkan::ProfileReport report = state_->batch_profile.report();
+  vulkan::ProfileReport single = state_->profile.report();
+  for (vulkan::ShaderTimes& t : single.shaders) report.shaders.push_back(std::move(t));
+  report.submits += single.submits;
+  return report;
+}
+void VulkanBackend::reset_profile() {
+  state_->profile.reset();
+  state_->batch_profile.reset();
+}
+void VulkanBackend::set_profiling(bool on) {
+  state_->profile.set_enabled(on);
+  state_->batch_profile.set_enabled(on);
+}
+void VulkanBackend::end_profile_frame() {
+  state_->profile.end_frame();
+  state_->batch_profile.end_frame();
+}
 
 std::uint64_t VulkanBackend::device_bytes_per_stream() const {
   const int n = state_->streams.stream_count();
@@ -173,7 +223,8 @@ std::uint64_t VulkanBackend::device_bytes_per_stream() const {
   for (int s = 0; s < n; ++s) frames += state_->frames.bytes(s);
   for (const vulkan::StageShape& shape : state_->streams.stages())
     tables = std::max<std::uint64_t>(tables, shape.patches * kPatchMapFloats * sizeof(float) + sizeof(shaders::FaceSlot));
-  return state_->streams.bytes_per_stream() + frames / n + tables;
+  return state_->streams.bytes_per_stream() + state_->geometry.bytes_per_stream() + frames / n + tables +
+         state_->geometry.directory().maps_stride * kPatchMapFloats * sizeof(float) + 2 * sizeof(shaders::FaceBatchResult);
 }
 
 std::uint64_t VulkanBackend::host_bytes_per_stream() const {

@@ -1,13 +1,16 @@
 #pragma once
-// The Vulkan compute backend: the warp, residual and r·G (eq. 10), the
-// residual statistics and the reference update (eq. 11) as GLSL compute
-// shaders (shaders/), for many streams per submit, on any Vulkan 1.1
-// device (lavapipe in CI). The host keeps training and the per-iteration
-// geometry (patch maps); G, its bias and x_ref stay on the device.
+// The Vulkan compute backend: whole frames of many streams per submit
+// (posing the mesh, the patch maps, the warp, residual and r·G of eq. 10 and
+// the update of b, for every iteration, then the residual statistics and
+// the candidate reference update of eq. 11) as GLSL compute shaders
+// (shaders/), on any Vulkan 1.1 device (lavapipe in CI). The host keeps
+// training; G, its bias, x_ref and the meshes stay on the device.
 //
-// Every call records one command buffer covering all of its streams,
-// submits it and waits with a timeout: a lost device, a hang or running out
-// of memory is a vkc::Error with a clear message, never a hang.
+// A batch is one command buffer, recorded once and submitted again while
+// its shape (stream count, iterations, α, profiling) stays the same; the
+// single passes record their own. Every wait has a timeout: a lost device,
+// a hang or running out of memory is a vkc::Error with a clear message,
+// never a hang.
 
 #include "backend/tracking_backend.h"
 #include "backend/vulkan/shader_profile.h"
@@ -41,6 +44,7 @@ class VulkanBackend final : public TrackingBackend {
   ~VulkanBackend() override;
 
   std::string name() const override { return "vulkan"; }
+  using TrackingBackend::add_stream;  // and with its geometry
   int add_stream(const TrainedFace& face) override;
   void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
@@ -51,6 +55,14 @@ class VulkanBackend final : public TrackingBackend {
   void update_reference(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                         float alpha) override;
   std::vector<float> reference(int stream, SfiKind sfi) const override;
+  void set_geometry(int stream, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) override;
+  // Mapped memory the batch reads in place (bytes frame layout).
+  cv::Mat frame_buffer(int stream, cv::Size size) override;
+  // One vkQueueSubmit for the whole batch; returns without waiting.
+  void submit(std::span<const FrameRequest> batch, const BatchSettings& settings) override;
+  std::span<const FrameResult> collect() override;
+  // vkQueueSubmit calls so far (batches, single passes, uploads).
+  std::uint64_t submit_count() const;
 
   // The warp shader alone (tests and tools): samples, residuals and masks.
   std::vector<WarpedSfi> warp(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps);

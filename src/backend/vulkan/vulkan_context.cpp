@@ -4,6 +4,7 @@
 #include "vk/physical_device.h"
 
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,11 +45,15 @@ VulkanContext::VulkanContext(const VulkanBackendOptions& options)
   pool_.emplace(*device_, "face backend command pool");
   cmd_.emplace(*device_, *pool_, "face backend call");
   fence_.emplace(*device_, "face backend call done");
+  batch_cmd_.emplace(*device_, *pool_, "face backend batch");
+  batch_fence_.emplace(*device_, "face backend batch done");
 }
 
 VulkanContext::~VulkanContext() {
   // Members go in reverse order; the device waits for idle before it goes.
   staging_.reset();
+  batch_fence_.reset();
+  batch_cmd_.reset();
   fence_.reset();
   cmd_.reset();
   pool_.reset();
@@ -61,20 +66,48 @@ void VulkanContext::run(std::string_view purpose, const std::function<void(vkc::
   cmd_->end();
   fence_->reset();
   device_->submit(*cmd_, *fence_, purpose);
+  ++submits_;
+  wait_bounded(*fence_, purpose);
+}
+
+void VulkanContext::wait_bounded(const vkc::Fence& fence, std::string_view purpose) {
   try {
-    fence_->wait(purpose, timeout_);
+    fence.wait(purpose, timeout_);
   } catch (const vkc::Error& e) {
     if (e.kind() == vkc::ErrorKind::kTimeout) {
       // Give the late work a bounded while longer to finish (or the device
       // to report its loss), so that the buffers it uses are not freed under
       // it when the error unwinds; then report the wait that ran out.
       try {
-        fence_->wait(purpose, vkc::kDefaultFenceTimeout);
+        fence.wait(purpose, vkc::kDefaultFenceTimeout);
       } catch (const vkc::Error&) {
       }
     }
     throw;
   }
+}
+
+void VulkanContext::record_batch(const std::function<void(vkc::CommandBuffer&)>& record) {
+  if (batch_pending_) throw std::logic_error("the batch command buffer is re-recorded while it runs");
+  batch_cmd_->begin(vkc::CommandBuffer::Use::kReusable);
+  record(*batch_cmd_);
+  batch_cmd_->end();
+}
+
+void VulkanContext::submit_batch(std::string_view purpose) {
+  if (batch_pending_) throw std::logic_error("a batch is submitted before the previous one was waited for");
+  batch_fence_->reset();
+  device_->submit(*batch_cmd_, *batch_fence_, purpose);
+  ++submits_;
+  batch_pending_ = true;
+}
+
+void VulkanContext::wait_batch(std::string_view purpose) {
+  if (!batch_pending_) throw std::logic_error("no batch to wait for");
+  // Pending until the fence says otherwise: a failed wait leaves the batch
+  // pending, so that nothing re-records or frees what it may still use.
+  wait_bounded(*batch_fence_, purpose);
+  batch_pending_ = false;
 }
 
 const vkc::Buffer& VulkanContext::staging(VkDeviceSize bytes) {

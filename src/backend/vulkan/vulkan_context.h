@@ -14,12 +14,20 @@
 #include "vk/instance.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace face::vulkan {
+
+// A host array as the bytes an upload takes.
+template <typename T>
+std::span<const std::byte> bytes_of(const std::vector<T>& v) {
+  return std::as_bytes(std::span<const T>(v));
+}
 
 class VulkanContext {
  public:
@@ -40,6 +48,16 @@ class VulkanContext {
   // while more for the work to drain, so that unwinding frees nothing in use.
   void run(std::string_view purpose, const std::function<void(vkc::CommandBuffer&)>& record);
 
+  // A command buffer recorded once and submitted per batch (the whole-frame
+  // path), with its own fence: submit_batch() returns at once, wait_batch()
+  // waits as run() does. record() re-records it.
+  void record_batch(const std::function<void(vkc::CommandBuffer&)>& record);
+  void submit_batch(std::string_view purpose);
+  void wait_batch(std::string_view purpose);
+  bool batch_pending() const { return batch_pending_; }
+  // vkQueueSubmit calls so far, from run(), the uploads and submit_batch().
+  std::uint64_t submit_count() const { return submits_; }
+
   // Blocking staging copies to and from [offset, offset + bytes) of `buffer`
   // (for setup and tests; calls use mapped host-visible buffers).
   void upload(const vkc::Buffer& dst, VkDeviceSize offset, std::span<const std::byte> data);
@@ -54,6 +72,9 @@ class VulkanContext {
 
  private:
   const vkc::Buffer& staging(VkDeviceSize bytes);
+  // A bounded wait on `fence`; after a timeout, a bounded while more for the
+  // work to drain, so that unwinding frees nothing in use.
+  void wait_bounded(const vkc::Fence& fence, std::string_view purpose);
 
   vkc::Instance instance_;
   std::optional<vkc::Device> device_;
@@ -61,6 +82,10 @@ class VulkanContext {
   std::optional<vkc::CommandBuffer> cmd_;
   std::optional<vkc::Fence> fence_;
   std::optional<vkc::Buffer> staging_;
+  std::optional<vkc::CommandBuffer> batch_cmd_;
+  std::optional<vkc::Fence> batch_fence_;
+  bool batch_pending_ = false;
+  std::uint64_t submits_ = 0;
   std::chrono::nanoseconds timeout_;
 };
 

@@ -1,0 +1,196 @@
+// The whole-frame path on the device (one submit per batch: step.comp poses
+// the mesh and writes the patch maps, the passes of eq. 10 and 11 follow)
+// against the same batches on the CPU backend, which builds its patch maps
+// on the host: the same statistics at the start with no iteration (so the
+// device's meshes and maps are the host's), the same states and committed
+// references after iterations, one vkQueueSubmit per batch, frames decoded
+// in place, and misuse as clear errors.
+#include "backend/cpu_backend.h"
+#include "backend_test_fixture.h"
+#include "face_scene.h"
+#include "synthetic_face.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace face::testing {
+namespace {
+
+constexpr int kVariant = 3;
+
+// Streams on one rendered face at different poses, each with a model of
+// random G (no training), some turned far enough that triangles face away
+// and some partly outside the frame.
+struct Streams {
+  std::shared_ptr<const SfiLayouts> layouts = test_layouts();
+  FaceScene scene{{200, 160}, 7};
+  cv::Mat frame;
+  std::vector<State> starts;
+  std::vector<TrainedFace> faces;
+
+  explicit Streams(int count) {
+    const State rest = scene.rest(90.0f);
+    frame = scene.grey_at(rest);
+    for (int s = 0; s < count; ++s) {
+      State b = rest;
+      b[kRy] = -45.0f + 90.0f * static_cast<float>(s) / static_cast<float>(std::max(count - 1, 1));
+      b[kRx] = s % 2 ? 8.0f : -6.0f;
+      b[kRz] = 4.0f * static_cast<float>(s % 3) - 4.0f;
+      b[kTx] += s % 4 == 3 ? 0.9f : 0.05f * static_cast<float>(s);  // the last of four half outside
+      b[kJawDrop] = 0.1f * static_cast<float>(s % 3);
+      b[kEyesClosed] = 0.2f;
+      starts.push_back(b);
+      // Small G: a few iterations move b a little, never far.
+      faces.push_back(synthetic_face(kVariant, *layouts, scene.geometry(), scene.camera(), b, frame,
+                                     static_cast<std::uint32_t>(11 + s)));
+      for (LinearStage& stage : faces.back().stages) stage.regression.G *= 0.02f;
+    }
+  }
+
+  void add_to(TrackingBackend& backend) const {
+    for (std::size_t s = 0; s < faces.size(); ++s) {
+      ASSERT_EQ(backend.add_stream(faces[s], scene.geometry(), scene.camera(), frame.size()), static_cast<int>(s));
+      backend.set_frame(static_cast<int>(s), frame);
+    }
+  }
+  std::vector<FrameRequest> requests(bool commit) const {
+    std::vector<FrameRequest> out;
+    for (std::size_t s = 0; s < starts.size(); ++s) out.push_back({static_cast<int>(s), starts[s], commit});
+    return out;
+  }
+};
+
+std::vector<FrameResult> run(TrackingBackend& backend, std::span<const FrameRequest> batch,
+                             const BatchSettings& settings) {
+  backend.submit(batch, settings);
+  const std::span<const FrameResult> out = backend.collect();
+  return {out.begin(), out.end()};
+}
+
+using BatchTest = VulkanBackendTest;
+
+TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
+  const Streams streams(8);
+  CpuBackend cpu(streams.layouts);
+  const auto gpu = make_backend(streams.layouts);
+  streams.add_to(cpu);
+  streams.add_to(*gpu);
+  const auto batch = streams.requests(false);
+  const std::vector<FrameResult> want = run(cpu, batch, {0, 1.0f});
+  const std::vector<FrameResult> got = run(*gpu, batch, {0, 1.0f});
+  for (std::size_t s = 0; s < batch.size(); ++s) {
+    EXPECT_EQ(got[s].state, batch[s].start) << "stream " << s << ": no iteration, no change";
+    // Maps within ~1e-5 px of the host's: a pixel on the frame's edge may flip.
+    EXPECT_NEAR(got[s].stats.valid, want[s].stats.valid, 2) << "stream " << s;
+    EXPECT_GT(want[s].stats.valid, 1000) << "stream " << s << " has a face to sample";
+    EXPECT_NEAR(got[s].stats.residual_sq, want[s].stats.residual_sq, 2e-3 * want[s].stats.residual_sq + 1e-3)
+        << "stream " << s;
+    EXPECT_NEAR(got[s].stats.reference_sum, want[s].stats.reference_sum, 2e-3 * want[s].stats.reference_sum)
+        << "stream " << s;
+  }
+}
+
+TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
+  const Streams streams(5);
+  CpuBackend cpu(streams.layouts);
+  const auto gpu = make_backend(streams.layouts);
+  streams.add_to(cpu);
+  streams.add_to(*gpu);
+  const BatchSettings settings{3, 0.8f};
+  for (int frame = 0; frame < 3; ++frame) {
+    // Stream s commits its previous frame's update on odd s only.
+    std::vector<FrameRequest> batch = streams.requests(false);
+    for (FrameRequest& r : batch) r.commit_reference = r.stream % 2 == 1;
+    const std::vector<FrameResult> want = run(cpu, batch, settings);
+    const std::vector<FrameResult> got = run(*gpu, batch, settings);
+    for (std::size_t s = 0; s < batch.size(); ++s) {
+      ASSERT_TRUE(want[s].state.allFinite());
+      EXPECT_NE(want[s].state, batch[s].start) << "the iterations moved b";
+      const float scale = 1.0f + want[s].state.cwiseAbs().maxCoeff();
+      EXPECT_LE((got[s].state - want[s].state).cwiseAbs().maxCoeff(), 1e-4f * scale)
+          << "frame " << frame << ", stream " << s << "\n"
+          << got[s].state.transpose() << "\n"
+          << want[s].state.transpose();
+      EXPECT_NEAR(got[s].stats.residual_sq, want[s].stats.residual_sq, 2e-3 * want[s].stats.residual_sq + 1e-3);
+    }
+  }
+  for (int s = 0; s < static_cast<int>(streams.faces.size()); ++s) {
+    for (SfiKind sfi : {SfiKind::kPose, SfiKind::kUpperFace, SfiKind::kLowerFace}) {
+      const std::vector<float> want = cpu.reference(s, sfi), got = gpu->reference(s, sfi);
+      const std::vector<float>& trained = streams.faces[s].reference[static_cast<int>(sfi)];
+      ASSERT_EQ(got.size(), want.size());
+      float worst = 0, moved = 0;
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        worst = std::max(worst, std::abs(got[i] - want[i]));
+        moved = std::max(moved, std::abs(want[i] - trained[i]));
+      }
+      EXPECT_LE(worst, 1e-4f) << "stream " << s << ", SFI " << static_cast<int>(sfi);
+      if (s % 2 == 1) {
+        EXPECT_GT(moved, 1e-3f) << "committed updates changed stream " << s << "'s reference";
+      } else {
+        EXPECT_EQ(moved, 0.0f) << "stream " << s << " never committed";
+      }
+    }
+  }
+}
+
+TEST_F(BatchTest, ABatchIsOneSubmit) {
+  const Streams streams(3);
+  const auto gpu = make_backend(streams.layouts);
+  streams.add_to(*gpu);
+  run(*gpu, streams.requests(false), {5, 0.99f});  // records the command buffer
+  const std::uint64_t before = gpu->submit_count();
+  for (int frame = 0; frame < 4; ++frame) run(*gpu, streams.requests(true), {5, 0.99f});
+  EXPECT_EQ(gpu->submit_count() - before, 4u);
+}
+
+TEST_F(BatchTest, FramesDecodedIntoTheFrameBufferAreTrackedInPlace) {
+  const Streams streams(2);
+  const auto copied = make_backend(streams.layouts);
+  const auto in_place = make_backend(streams.layouts);
+  streams.add_to(*copied);
+  streams.add_to(*in_place);
+  const cv::Size size = streams.frame.size();
+  const void* previous = nullptr;
+  for (int frame = 0; frame < 3; ++frame) {
+    const cv::Mat shifted = streams.scene.grey_at(streams.starts[0] + State::Unit(kTx) * 0.01f * float(frame));
+    for (int s = 0; s < 2; ++s) {
+      cv::Mat buffer = in_place->frame_buffer(s, size);
+      ASSERT_EQ(buffer.size(), size);
+      if (s == 0) {
+        EXPECT_NE(buffer.data, previous) << "two buffers per stream take turns";
+        previous = buffer.data;
+      }
+      shifted.copyTo(buffer);  // a decoder writing into it
+      EXPECT_EQ(buffer.data, in_place->frame_buffer(s, size).data) << "until the next submit, the same buffer";
+      in_place->set_frame(s, buffer);
+      copied->set_frame(s, shifted);
+    }
+    const auto batch = streams.requests(true);
+    const std::vector<FrameResult> a = run(*copied, batch, {2, 0.9f});
+    const std::vector<FrameResult> b = run(*in_place, batch, {2, 0.9f});
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(a[s].state, b[s].state) << "frame " << frame;
+      EXPECT_EQ(a[s].stats.residual_sq, b[s].stats.residual_sq);
+    }
+  }
+}
+
+TEST_F(BatchTest, MisuseIsAClearError) {
+  const Streams streams(2);
+  const auto gpu = make_backend(streams.layouts);
+  streams.add_to(*gpu);
+  EXPECT_THROW(gpu->collect(), std::logic_error);
+  auto batch = streams.requests(false);
+  gpu->submit(batch, {1, 0.9f});
+  EXPECT_THROW(gpu->submit(batch, {1, 0.9f}), std::logic_error);
+  EXPECT_THROW(gpu->replace_stream(0, streams.faces[0]), std::logic_error);
+  EXPECT_EQ(gpu->collect().size(), 2u);
+  batch[1].stream = 0;
+  EXPECT_THROW(gpu->submit(batch, {1, 0.9f}), std::invalid_argument);
+  batch[1].stream = 7;
+  EXPECT_THROW(gpu->submit(batch, {1, 0.9f}), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace face::testing
