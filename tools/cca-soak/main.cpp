@@ -152,6 +152,6 @@ int main(int argc, char** argv) {
   app.add_option("--device", args.device, "Vulkan device index or name substring");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 SFIs")->capture_default_str()
       ->check(CLI::IsMember({1, 2, 3}));
-  app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
+  app.add_option("--model", args.model, face::tools::kModelOptionHelp);
   CCA_TOOL_MAIN(app, argc, argv, "cca-soak", [&] { return run(args); });
 }

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       "  cca-synth overlay VIDEO TRACK.csv OUT [--png-every N --png-dir DIR]"};
   // Usage errors as one line, like every other failure.
   std::string model_path;
-  app.add_option("--model", model_path, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed)");
+  app.add_option("--model", model_path, face::tools::kModelOptionHelp);
   SynthOptions options;
   std::string codec = "h264";
   add_sequence_options(app, options, codec);

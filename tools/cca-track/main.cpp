@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--device", args.device, "Vulkan device index or name substring (default: $CCA_VK_DEVICE, then "
                                           "discrete > integrated > CPU)");
-  app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
+  app.add_option("--model", args.model, face::tools::kModelOptionHelp);
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,

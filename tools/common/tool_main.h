@@ -29,6 +29,10 @@ inline void one_line_failures(CLI::App& app, const char* tool_name) {
   });
 }
 
+// The --model help of the tools that load the model (src/model/model_locator.h has the order).
+inline constexpr const char* kModelOptionHelp =
+    "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, data/ of the source tree, installed data)";
+
 }  // namespace face::tools
 
 // Parses the command line with CLI11 (exit 0 for --help, non-zero for usage
