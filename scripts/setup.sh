@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package the build, tests and tools need, then
-# configures and builds into ./build. Safe to re-run.
+# Fetches the Candide-3 model where ../shared/data does not have it, installs
+# every Debian 12 package the build, tests and tools need, then configures and
+# builds into ./build. Safe to re-run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+# The Candide-3 model first: when it cannot be had (no network, no copy in
+# ../shared/data or data/), setup stops here, before installing anything.
+bash scripts/fetch_model.sh
 
 packages=(
   build-essential cmake ninja-build pkg-config

@@ -20,3 +20,6 @@ if(TARGET cca-track AND TARGET cca-synth)
     add_dependencies(${test} cca-track cca-synth)
   endforeach()
 endif()
+# scripts/fetch_model.sh (setup.sh's first step) in a fake source tree with no ../shared.
+cca_add_test(fetch_model_test SOURCES fetch_model_test.cpp LIBS facetrack)
+target_compile_definitions(fetch_model_test PRIVATE CCA_FETCH_MODEL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/fetch_model.sh")
