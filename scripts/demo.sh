@@ -8,6 +8,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${CCA_BUILD_DIR:-build}/tools
 out=out/demo
+
+# The tools find the model themselves (src/model/model_locator.h); this only
+# says what to do before anything starts when there is none.
+if [[ -z ${CCA_CANDIDE_MODEL:-} && ! -f ../shared/data/candide3.wfm && ! -f data/candide3.wfm ]]; then
+  echo "demo: error: no Candide-3 model (candide3.wfm) in ../shared/data/ or data/; run scripts/fetch_model.sh (scripts/setup.sh does) or set CCA_CANDIDE_MODEL to the file" >&2
+  exit 1
+fi
+if [[ ! -x $bin/cca-track/cca-track ]]; then
+  echo "demo: error: no $bin/cca-track/cca-track; build first with scripts/setup.sh (or set CCA_BUILD_DIR)" >&2
+  exit 1
+fi
 mkdir -p "$out"
 
 echo "== synthetic sequence (300 frames, ±20° yaw, H.264)" >&2
