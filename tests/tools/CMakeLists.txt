@@ -23,3 +23,17 @@ endif()
 # scripts/fetch_model.sh (setup.sh's first step) in a fake source tree with no ../shared.
 cca_add_test(fetch_model_test SOURCES fetch_model_test.cpp LIBS facetrack)
 target_compile_definitions(fetch_model_test PRIVATE CCA_FETCH_MODEL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/fetch_model.sh")
+# --version on every tool built on tools/common's main.
+if(TARGET cca-track)
+  cca_add_test(tool_info_cli_test SOURCES tool_info_cli_test.cpp)
+  set(tool_exes "")
+  foreach(tool cca-track cca-synth cca-eval cca-landmarks cca-soak cca-bench)
+    if(TARGET ${tool})
+      list(APPEND tool_exes "$<TARGET_FILE:${tool}>")
+      add_dependencies(tool_info_cli_test ${tool})
+    endif()
+  endforeach()
+  list(JOIN tool_exes "," tool_exes)
+  target_compile_definitions(tool_info_cli_test PRIVATE CCA_TOOL_EXES="${tool_exes}"
+    CCA_PROJECT_VERSION="${PROJECT_VERSION}")
+endif()
