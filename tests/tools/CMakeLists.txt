@@ -23,7 +23,7 @@ endif()
 # scripts/fetch_model.sh (setup.sh's first step) in a fake source tree with no ../shared.
 cca_add_test(fetch_model_test SOURCES fetch_model_test.cpp LIBS facetrack)
 target_compile_definitions(fetch_model_test PRIVATE CCA_FETCH_MODEL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/fetch_model.sh")
-# --version on every tool built on tools/common's main.
+# --version on every tool built on tools/common's main, cca-track --list-devices.
 if(TARGET cca-track)
   cca_add_test(tool_info_cli_test SOURCES tool_info_cli_test.cpp)
   set(tool_exes "")
@@ -35,5 +35,5 @@ if(TARGET cca-track)
   endforeach()
   list(JOIN tool_exes "," tool_exes)
   target_compile_definitions(tool_info_cli_test PRIVATE CCA_TOOL_EXES="${tool_exes}"
-    CCA_PROJECT_VERSION="${PROJECT_VERSION}")
+    CCA_TRACK_EXE="$<TARGET_FILE:cca-track>" CCA_PROJECT_VERSION="${PROJECT_VERSION}")
 endif()

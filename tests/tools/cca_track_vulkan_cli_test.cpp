@@ -13,9 +13,7 @@ namespace {
 
 using testing::ToolRun;
 
-// Both variables: VK_ICD_FILENAMES for older loaders, VK_DRIVER_FILES for newer.
-const char* const kNoDriver =
-    "VK_ICD_FILENAMES=/nonexistent/cca_no_icd.json VK_DRIVER_FILES=/nonexistent/cca_no_icd.json ";
+using testing::kNoVulkanDriver;
 
 class CcaTrackVulkanCli : public testing::ToolTest {
  protected:
@@ -53,13 +51,13 @@ TEST_F(CcaTrackVulkanCli, AnUnknownDeviceNamesTheDevicesThatExist) {
 }
 
 TEST_F(CcaTrackVulkanCli, NoVulkanDriverIsAClearError) {
-  const ToolRun r = track("--backend vulkan", kNoDriver);
+  const ToolRun r = track("--backend vulkan", kNoVulkanDriver);
   expect_clean_failure(r, "no Vulkan device found");
   EXPECT_EQ(r.err.find("validation"), std::string::npos) << "the loader's own message is not repeated:\n" << r.err;
 }
 
 TEST_F(CcaTrackVulkanCli, AutoWithoutADriverFallsBackToTheCpu) {
-  const ToolRun r = track("--backend auto --frames 2", kNoDriver);
+  const ToolRun r = track("--backend auto --frames 2", kNoVulkanDriver);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("backend cpu"), std::string::npos) << r.err;
   EXPECT_EQ(read_track_csv(path("track.csv")).size(), 2u);

@@ -14,6 +14,11 @@
 
 namespace face::testing {
 
+// An environment (VAR=value ... for `env`) in which the Vulkan loader finds no
+// driver: VK_ICD_FILENAMES for older loaders, VK_DRIVER_FILES for newer.
+inline constexpr const char* kNoVulkanDriver =
+    "VK_ICD_FILENAMES=/nonexistent/cca_no_icd.json VK_DRIVER_FILES=/nonexistent/cca_no_icd.json ";
+
 struct ToolRun {
   int status = -1;  // exit status, -1 if killed
   std::string out, err;

@@ -1,6 +1,7 @@
 // cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
 // tracker on one or more videos, advanced together on one backend.
 #include "backend_choice.h"
+#include "device_list.h"
 #include "common/initial_face.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--device", args.device, "Vulkan device index or name substring (default: $CCA_VK_DEVICE, then "
                                           "discrete > integrated > CPU)");
+  face::tools::add_list_devices_flag(app, "cca-track");
   app.add_option("--model", args.model, face::tools::kModelOptionHelp);
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
