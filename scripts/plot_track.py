@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots a TRACK.csv (CONTRACT.md) against time, like the paper's Figures 3
+"""Plots a TRACK.csv (docs/CONTRACT.md) against time, like the paper's Figures 3
 and 9: the head pose (rx, ry, rz in degrees; tx, ty, tz in model units) and
 the animation units, with frames the tracker marked lost (success = 0) shaded.
 Counts the blinks the eyes_closed unit shows and writes the count as JSON.

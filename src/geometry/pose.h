@@ -1,5 +1,5 @@
 #pragma once
-// Head pose convention (CONTRACT.md): a model point p goes to the camera as
+// Head pose convention (docs/CONTRACT.md): a model point p goes to the camera as
 // X = R·F·p + t with F = diag(1,-1,-1) (model +y up/+z out → camera y down/z
 // forward, so a frontal upright face has R = I), R = Rx(rx)·Ry(ry)·Rz(rz),
 // right-handed rotations in degrees, t in model units.

@@ -1,5 +1,5 @@
 #pragma once
-// Output files are written whole or not at all (CONTRACT.md): data goes to a
+// Output files are written whole or not at all (docs/CONTRACT.md): data goes to a
 // temporary file beside the target, which commit() renames over it. A writer
 // destroyed before commit() (an error, an exception) removes the temporary.
 

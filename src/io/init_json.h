@@ -1,5 +1,5 @@
 #pragma once
-// INIT.json (CONTRACT.md): every key optional. Fields given are used as they
+// INIT.json (docs/CONTRACT.md): every key optional. Fields given are used as they
 // are; the rest are fitted from the 2-D points or default to 0.
 
 #include "geometry/camera.h"

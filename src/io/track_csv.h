@@ -1,5 +1,5 @@
 #pragma once
-// TRACK.csv (CONTRACT.md): a header row, then one row per frame:
+// TRACK.csv (docs/CONTRACT.md): a header row, then one row per frame:
 // frame,timestamp,success,confidence,pose_Rx..pose_Tz,<9 unit names>,x_0..x_112,y_0..y_112
 // The same format carries ground truth (truth.csv) from cca-synth.
 

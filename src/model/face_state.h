@@ -1,7 +1,7 @@
 #pragma once
 // The tracked state b (paper eq. 2): [rx ry rz tx ty tz, 9 animation units].
 // Angles in degrees, translation in model units, animation values as Candide's
-// own unit multipliers. Order is that of TRACK.csv (CONTRACT.md).
+// own unit multipliers. Order is that of TRACK.csv (docs/CONTRACT.md).
 
 #include <Eigen/Core>
 

@@ -2,7 +2,7 @@
 // A synthetic sequence with exact ground truth: the scene (face texture,
 // background), the state trajectory and the degradations, frame by frame; and
 // writing it as video + init.json (frame 0) + truth.csv in the contract's
-// formats (CONTRACT.md), each file whole or not at all.
+// formats (docs/CONTRACT.md), each file whole or not at all.
 
 #include "geometry/camera.h"
 #include "model/candide_model.h"

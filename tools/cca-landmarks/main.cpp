@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   std::string video_path, track_path, out_path, json_path, save_path, load_path;
   int frames = 0, upsample = 0;
   app.add_option("VIDEO", video_path, "the tracked video")->required()->check(CLI::ExistingFile);
-  app.add_option("TRACK", track_path, "its TRACK.csv (CONTRACT.md)")->required()->check(CLI::ExistingFile);
+  app.add_option("TRACK", track_path, "its TRACK.csv (docs/CONTRACT.md)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_path,
                  "AGREEMENT.csv to write: frame,dlib_found,track_success,error,error_no_jaw,dlib_jitter,track_motion,"
                  "dlib_eye_opening (nan where undefined)")

@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   Arguments args;
   CLI::App app{"Tracks 3-D head pose and 9 facial animation units through videos with the linear CCA tracker of "
                "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several videos are "
-               "tracked together (one --init, or one per video; one --out per video). Formats: see CONTRACT.md."};
+               "tracked together (one --init, or one per video; one --out per video). Formats: see docs/CONTRACT.md."};
   app.add_option("VIDEO", args.videos, "the video(s) to track")->required();
   app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points), "
                                        "or auto: detect the face in frame 0 and fit the model to it")
