@@ -1,6 +1,7 @@
 // cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
 // tracker on one or more videos, advanced together on one backend.
 #include "backend_choice.h"
+#include "device_list.h"
 #include "common/initial_face.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
@@ -193,7 +194,7 @@ int main(int argc, char** argv) {
   Arguments args;
   CLI::App app{"Tracks 3-D head pose and 9 facial animation units through videos with the linear CCA tracker of "
                "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several videos are "
-               "tracked together (one --init, or one per video; one --out per video). Formats: see CONTRACT.md."};
+               "tracked together (one --init, or one per video; one --out per video). Formats: see docs/CONTRACT.md."};
   app.add_option("VIDEO", args.videos, "the video(s) to track")->required();
   app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points), "
                                        "or auto: detect the face in frame 0 and fit the model to it")
@@ -209,7 +210,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--device", args.device, "Vulkan device index or name substring (default: $CCA_VK_DEVICE, then "
                                           "discrete > integrated > CPU)");
-  app.add_option("--model", args.model, "candide3.wfm (default: $CCA_CANDIDE_MODEL, ../shared/data, installed data)");
+  face::tools::add_list_devices_flag(app, "cca-track");
+  app.add_option("--model", args.model, face::tools::kModelOptionHelp);
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
