@@ -8,13 +8,27 @@ project(cca_tracker VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# The static libraries end up inside the shared library libcca_tracker and the
+# Python module (src/api/), so all code is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# A project that takes this one in with add_subdirectory keeps its own build
+# type and compile database; tools, tests and benchmarks are then off unless
+# it asks for them.
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
 endif()
 
 option(CCA_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
-option(CCA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CCA_BUILD_TOOLS "Build the command-line tools (cca-track, cca-synth, ...)" ${PROJECT_IS_TOP_LEVEL})
+option(CCA_BUILD_BENCHMARKS "Build cca-bench, cca-microbench and cca-soak (with the tools)" ${PROJECT_IS_TOP_LEVEL})
+option(CCA_BUILD_TESTS "Build the GoogleTest and pytest suites" ${PROJECT_IS_TOP_LEVEL})
+option(CCA_BUILD_PYTHON "Build the Python module cca_tracker (pybind11)" ${PROJECT_IS_TOP_LEVEL})
+option(CCA_INSTALL "Install the library, headers, tools, Python module and package files" ${PROJECT_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
 
 add_library(cca_warnings INTERFACE)
 target_compile_options(cca_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -31,7 +45,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs calib3d objdetect)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
+if(CCA_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 # dlib (Debian libdlib-dev + libdlib-data) gives --init auto its face detector
 # and 68 landmarks; without it --init auto falls back to OpenCV's Haar cascade.
@@ -53,7 +69,9 @@ add_subdirectory(vk)
 add_subdirectory(cca)
 add_subdirectory(shaders)
 add_subdirectory(src)
-add_subdirectory(tools)
+if(CCA_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
 if(CCA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

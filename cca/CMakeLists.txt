@@ -8,5 +8,5 @@ add_library(cca STATIC
   regression_model.cpp
   spectrum.cpp
 )
-target_include_directories(cca PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(cca PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cca PUBLIC Eigen3::Eigen PRIVATE cca_warnings)

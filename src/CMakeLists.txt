@@ -30,7 +30,7 @@ add_library(facetrack STATIC
   track/trained_face.cpp
   track/training_grid.cpp
 )
-target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facetrack PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 # The AVX2 warp must round as the scalar reference does (same valid set, same
 # values): no multiply-add contracted into an FMA in either, whatever -march.
 # The AVX2 kernels get their instruction set from a function attribute, not

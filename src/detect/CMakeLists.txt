@@ -9,7 +9,7 @@ add_library(facedetect STATIC
   detector_files.cpp
   haar_detector.cpp
 )
-target_include_directories(facedetect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(facedetect PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(facedetect PUBLIC facetrack PRIVATE cca_warnings)
 if(dlib_FOUND)
   target_sources(facedetect PRIVATE dlib_detector.cpp)

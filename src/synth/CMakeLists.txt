@@ -17,5 +17,5 @@ add_library(facesynth STATIC
   trajectory.cpp
   video_output.cpp
 )
-target_include_directories(facesynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(facesynth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(facesynth PUBLIC facetrack PRIVATE cca_warnings)
