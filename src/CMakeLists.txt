@@ -45,3 +45,4 @@ target_compile_definitions(facetrack PRIVATE
 add_subdirectory(synth)
 add_subdirectory(backend/vulkan)
 add_subdirectory(detect)
+add_subdirectory(api)

@@ -1,2 +1,2 @@
-add_executable(cca-track main.cpp backend_choice.cpp)
-target_link_libraries(cca-track PRIVATE tool_common tool_init tool_profile facesynth facevk cca_warnings)
+add_executable(cca-track main.cpp)
+target_link_libraries(cca-track PRIVATE tool_common tool_init tool_profile facesynth face_backend_choice cca_warnings)

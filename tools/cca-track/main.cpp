@@ -1,6 +1,6 @@
 // cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
 // tracker on one or more videos, advanced together on one backend.
-#include "backend_choice.h"
+#include "api/backend_choice.h"
 #include "common/initial_face.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
@@ -85,7 +85,8 @@ int run(const Arguments& args) {
                                                              face::VideoCodec::kH264);
   }
 
-  face::MultiTracker tracker(args.tracker, face::tools::choose_backend(args.backend, args.device, layouts), layouts);
+  const face::BackendLog log = [](std::string_view line) { std::cerr << "cca-track: " << line << "\n"; };
+  face::MultiTracker tracker(args.tracker, face::choose_backend(args.backend, args.device, layouts, log), layouts);
   for (size_t s = 0; s < streams.size(); ++s) {
     const face::FaceGeometry geometry(model, inits[s].shape_units);
     tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
