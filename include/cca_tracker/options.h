@@ -1,0 +1,39 @@
+#pragma once
+// How a Tracker runs: its backend, its detector and the tracker's tuning
+// (the paper's values by default).
+
+#include "cca_tracker/export.h"
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace cca_tracker {
+
+struct CCA_TRACKER_API Options {
+  // "cpu", "vulkan", or "auto": a Vulkan GPU when there is one, else the CPU
+  // (a software Vulkan device such as lavapipe only when `device` names it).
+  std::string backend = "auto";
+  // Vulkan device index or case-insensitive name substring; empty:
+  // $CCA_VK_DEVICE, then discrete > integrated > CPU.
+  std::string device;
+  // Face detector for Start::automatic() and relocation: "dlib" (68
+  // landmarks), "haar" (a box: frontal pose only) or "auto" (dlib when built
+  // in and its model is installed).
+  std::string detector = "auto";
+  // After a lost frame, look for the face with the detector (and retrain when
+  // it has changed); false: wait for it where it was last seen.
+  bool relocate = true;
+  int variant = 3;        // 1, 2 or 3 stabilized face images (paper section 4)
+  int iterations = 5;     // iterations per stage and frame (paper eq. 10)
+  float alpha = 0.99f;    // reference update weight (paper eq. 11), in [0, 1]
+  bool train_invariance = true;  // train each stage to ignore the others' parameters
+  // Receives one line per decision worth knowing (device chosen, face found);
+  // nothing is printed when empty.
+  std::function<void(std::string_view line)> log;
+
+  // Throws Error naming the first field that makes no sense.
+  void check() const;
+};
+
+}  // namespace cca_tracker
