@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   ffmpeg python3-matplotlib
+  python3-dev python3-numpy python3-pybind11 python3-pytest
   libdlib-dev libdlib-data opencv-data
 )
 missing=()
