@@ -7,7 +7,7 @@ set -euo pipefail
 
 usage() {
   cat <<'USAGE'
-usage: scripts/gpu-bench.sh [--device NAME] [--streams LIST] [--frames N] [--out DIR] [--skip-tests]
+usage: scripts/gpu-bench.sh [--device NAME] [--streams LIST] [--frames N] [--out DIR] [--skip-tests] [--no-build]
 
   --device NAME   Vulkan device index or name substring (default: the best
                   device: discrete > integrated > CPU); --device llvmpipe
@@ -16,6 +16,7 @@ usage: scripts/gpu-bench.sh [--device NAME] [--streams LIST] [--frames N] [--out
   --frames N      timed frames per stream count (default 50)
   --out DIR       where the records and the plot go (default out/gpu-bench)
   --skip-tests    only the benchmark
+  --no-build      use the build as it is (CCA_BUILD_DIR, default build/)
 
 Writes DIR/bench-DEVICE.json (cca-bench --json, with host_cpu_us_per_frame),
 DIR/throughput-DEVICE.png and DIR/tests-DEVICE.log. Streams share one
@@ -24,7 +25,7 @@ seconds. Needs the build of scripts/setup.sh (or builds build/ itself).
 USAGE
 }
 
-device="" streams="1,64,1024,4096" frames=50 out="out/gpu-bench" tests=1
+device="" streams="1,64,1024,4096" frames=50 out="out/gpu-bench" tests=1 build_it=1
 while (($#)); do
   case "$1" in
     -h|--help) usage; exit 0 ;;
@@ -33,17 +34,19 @@ while (($#)); do
     --frames) frames="${2:?--frames needs a value}"; shift 2 ;;
     --out) out="${2:?--out needs a value}"; shift 2 ;;
     --skip-tests) tests=0; shift ;;
+    --no-build) build_it=0; shift ;;
     *) echo "gpu-bench.sh: error: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
 cd "$(dirname "$0")/.."
 build=${CCA_BUILD_DIR:-build}
-if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-fi
 backend_tests=(backend_device_test backend_shader_test backend_tracking_test backend_batch_test backend_profile_test)
-cmake --build "$build" -j "$(nproc)" --target cca-bench "${backend_tests[@]}"
+if ((build_it)); then
+  [[ -f "$build/CMakeCache.txt" ]] || cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build" -j "$(nproc)" --target cca-bench "${backend_tests[@]}"
+fi
+[[ -x "$build/tools/cca-bench/cca-bench" ]] || { echo "gpu-bench.sh: error: no $build/tools/cca-bench/cca-bench (build first)" >&2; exit 1; }
 mkdir -p "$out"
 
 # The device's name, as cca-bench reports it, names the files.

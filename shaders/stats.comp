@@ -1,11 +1,15 @@
 // Residual statistics of one SFI for every slot of a call (the tracker's
 // confidence): sums of (valid, (x − x_ref)², x_ref, x_ref²) over the valid
 // pixels, per slot (SINGLE_BLOCK) or per block for reduce.comp. OUT_VEC4 is 1.
+// With TO_CANDIDATE (a batch) the same samples also give the SFI's candidate
+// reference, as update_reference.comp would: one warp of SFI_1 less per frame.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "face_interface.h"
 #include "sfi_sample.glsl"
 #include "block_sum.glsl"
+
+layout(set = 0, binding = FACE_BINDING_CANDIDATE, std430) writeonly buffer Candidate { float candidate[]; };
 
 void main() {
   const uint block = gl_WorkGroupID.x;
@@ -20,6 +24,10 @@ void main() {
     const float ref = reference_at(s, i);
     const float e = x - ref;
     acc[0] += valid ? vec4(1.0, e * e, ref, ref * ref) : vec4(0.0);
+    if (TO_CANDIDATE) {
+      precise float updated = pc.alpha * ref + (1.0 - pc.alpha) * x;
+      candidate[s.stream * PIXEL_COUNT + i] = valid ? updated : ref;
+    }
   }
   store_block_sum(slot, block, s.stream, acc);
 }

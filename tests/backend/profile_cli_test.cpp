@@ -54,7 +54,7 @@ class ProfileCli : public testing::ToolTest {
     EXPECT_EQ(shaders, (std::set<std::string>{"commit.comp", "step.comp", "solve.comp", "stats.comp", "finish.comp",
                                               "update_reference.comp"}));
     EXPECT_EQ(run.at("submits"), frames) << "one submit per frame";
-    EXPECT_EQ(run.at("dispatches_per_submit"), 39.0);
+    EXPECT_EQ(run.at("dispatches_per_submit"), 38.0);
   }
 };
 

@@ -37,3 +37,11 @@ if(TARGET cca-track)
   target_compile_definitions(tool_info_cli_test PRIVATE CCA_TOOL_EXES="${tool_exes}"
     CCA_TRACK_EXE="$<TARGET_FILE:cca-track>" CCA_PROJECT_VERSION="${PROJECT_VERSION}")
 endif()
+# scripts/gpu-bench.sh on lavapipe, so that the GPU machine's one command keeps working.
+if(TARGET cca-bench)
+  add_test(NAME gpu_bench_script_test
+           COMMAND bash -c "out=$(mktemp -d) && trap 'rm -rf \"$out\"' EXIT && \
+CCA_BUILD_DIR='${CMAKE_BINARY_DIR}' '${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh' --device llvmpipe --streams 1,2 \
+--frames 2 --skip-tests --no-build --out \"$out\" && test -s \"$out\"/bench-*.json && test -s \"$out\"/throughput-*.png")
+  set_tests_properties(gpu_bench_script_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
+endif()

@@ -80,7 +80,8 @@ struct BackendState {
   };
   bool recording_stale(const Recording& wanted) const;
   void record_batch(vkc::CommandBuffer& cmd, const Recording& r);
-  PipelineKey batch_key(shaders::Kernel kernel, int stage) const;
+  // `candidates`: the batch updates references (α < 1).
+  PipelineKey batch_key(shaders::Kernel kernel, int stage, bool candidates) const;
 
   std::optional<Recording> recorded_;
   bool shared_constants_set_ = false;

@@ -46,7 +46,7 @@ void BackendState::forget_candidate(int stream) {
   if (stream < static_cast<int>(has_candidate_.size())) has_candidate_[stream] = false;
 }
 
-PipelineKey BackendState::batch_key(Kernel kernel, int stage) const {
+PipelineKey BackendState::batch_key(Kernel kernel, int stage, bool candidates) const {
   const StageShape& shape = streams.stages().at(stage);
   const SfiDirectory& dir = geometry.directory();
   PipelineKey key{kernel, shape.pixels, shape.patches, shape.params};
@@ -56,7 +56,7 @@ PipelineKey BackendState::batch_key(Kernel kernel, int stage) const {
   key.single_block = blocks_for(shape.pixels) == 1;
   key.maps_stride = dir.maps_stride;
   key.maps_offset = dir.maps_offset[static_cast<int>(shape.sfi)];
-  key.to_candidate = kernel == Kernel::kUpdateReference;
+  key.to_candidate = kernel == Kernel::kUpdateReference || (kernel == Kernel::kStats && candidates);
   return key;
 }
 
@@ -87,7 +87,7 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
     push.slot_count = n;
     push.alpha = r.alpha;
     cmd.push_constants(pipelines.layout(), push);
-    cmd.bind_pipeline(pipelines.get(batch_key(kernel, stage)));
+    cmd.bind_pipeline(pipelines.get(batch_key(kernel, stage, candidates)));
     const std::string& sfi = streams.layouts()[stages[stage].sfi].name;
     {
       const vkc::ScopedLabel label(cmd, std::string(shaders::kernel_name(kernel)) + " · stage " +
@@ -128,10 +128,11 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
   pass(Kernel::kFinish, pose_stage, push_of(blocks(pose_stage)), vkc::group_count(n, pipelines.workgroup_size()), 1);
   cmd.buffer_barrier(batch.results.buffer(), vkc::kComputeWrite, vkc::kHostRead,
                      "the batch's states and statistics before the host reads them");
+  // SFI_1's candidate came with its statistics.
   if (candidates)
     for (std::size_t k = 0; k < stages.size(); ++k) {
       const int stage = static_cast<int>(k);
-      pass(Kernel::kUpdateReference, stage, push_of(blocks(stage)), blocks(stage), n);
+      if (stage != pose_stage) pass(Kernel::kUpdateReference, stage, push_of(blocks(stage)), blocks(stage), n);
     }
 }
 
