@@ -28,6 +28,7 @@ add_library(facetrack STATIC
   track/tracker.cpp
   track/tracker_options.cpp
   track/trained_face.cpp
+  track/training_set.cpp
   track/training_grid.cpp
 )
 target_include_directories(facetrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,7 @@
 #include "track/trained_face.h"
 
-#include "track/training_grid.h"
+#include "track/training_set.h"
 
-#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -27,29 +26,9 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
         throw std::invalid_argument(layout.name + ": only " + std::to_string(valid_count) + " of " + std::to_string(n) +
                                     " pixels of the initial face lie in the frame and face the camera");
     }
-    LinearStage stage{spec.sfi, {}, {}};
-    std::vector<State> deltas;
-    for (ParamGroup group : {ParamGroup::kPose, ParamGroup::kLowerFace, ParamGroup::kUpperFace}) {
-      const bool own = std::find(spec.groups.begin(), spec.groups.end(), group) != spec.groups.end();
-      if (!own && !options.train_invariance) continue;
-      const std::vector<int> params = group_params(group);
-      if (own) stage.params.insert(stage.params.end(), params.begin(), params.end());
-      const int count = own ? group_training_count(group) : options.invariance_states;
-      const auto grid = training_perturbations(params, count, b0, geometry.face_width(), options.perturbation,
-                                               options.seed + static_cast<unsigned>(group));
-      deltas.insert(deltas.end(), grid.begin(), grid.end());
-    }
-    const int m = static_cast<int>(deltas.size()), p = static_cast<int>(stage.params.size());
-    Eigen::MatrixXf inputs(m, n);   // A1: residual rows (0 at invalid pixels)
-    Eigen::MatrixXd outputs(m, p);  // A2: Δb rows
-    std::vector<float> sample(n), residual(n);
-    for (int row = 0; row < m; ++row) {
-      patch_maps_at(geometry, camera, b0 + deltas[row], layout, maps);
-      warp_residual(layout, maps, frame, reference, sample, residual);
-      inputs.row(row) = Eigen::Map<const Eigen::RowVectorXf>(residual.data(), n);
-      for (int k = 0; k < p; ++k) outputs(row, k) = deltas[row][stage.params[k]];
-    }
-    stage.regression = cca::fit_regression(inputs, outputs, options.regression);
+    StageTrainingSet set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options);
+    LinearStage stage{spec.sfi, std::move(set.params), {}};
+    stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
     out.stages.push_back(std::move(stage));
   }
   out.training_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,97 @@
+// The training data of each stage (track/training_set.h) on a rendered face:
+// its rows, and the AVX2 warp giving the scalar reference's training set
+// exactly.
+#include "sfi/warp_avx2.h"
+#include "synth/background.h"
+#include "synth/face_texture.h"
+#include "synth/scene.h"
+#include "synth/texture_space.h"
+#include "test_data.h"
+#include "track/sfi_sampler.h"
+#include "track/trained_face.h"
+#include "track/training_set.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <memory>
+
+namespace face {
+namespace {
+
+struct Face {
+  std::unique_ptr<synth::Scene> scene;
+  State b0;
+  cv::Mat grey;
+  std::shared_ptr<const SfiLayouts> layouts;
+  TrainedFace trained;  // with the default options (x_ref of every SFI)
+};
+
+const Face& rendered_face() {
+  static const Face face = [] {
+    const CandideModel& model = testing::candide();
+    const auto space = synth::TextureSpace::for_model(model);
+    Face f;
+    f.scene = std::make_unique<synth::Scene>(model, std::vector<float>(model.shape_units.size(), 0.0f),
+                                             synth::procedural_face_texture(model, space, 7),
+                                             synth::procedural_background(cv::Size(360, 288), 7),
+                                             Camera::default_for(360, 288));
+    f.b0 = f.scene->rest_state(120.0f);
+    cv::Mat colour;
+    f.scene->render(f.b0, colour);
+    cv::cvtColor(colour, f.grey, cv::COLOR_BGR2GRAY);
+    f.layouts = SfiLayouts::build(model);
+    f.trained = train_face(f.scene->geometry(), f.scene->camera(), f.b0, f.grey, TrackerOptions{}, *f.layouts);
+    return f;
+  }();
+  return face;
+}
+
+StageTrainingSet training_set(int stage, const TrackerOptions& options, TrainingWarp warp = TrainingWarp::kAuto) {
+  const Face& f = rendered_face();
+  const StageSpec spec = variant_stages(options.variant).at(stage);
+  return stage_training_set(f.scene->geometry(), f.scene->camera(), f.b0, grey_view(f.grey), spec,
+                            (*f.layouts)[spec.sfi], f.trained.reference[static_cast<int>(spec.sfi)], options, warp);
+}
+
+TEST(TrainingSet, RowsAreTheGroupsStatesStartingAtTheTrainingFrame) {
+  const TrackerOptions options;
+  // Variant 3: each stage's own group, then the other two with 120 states.
+  const ParamGroup own[] = {ParamGroup::kPose, ParamGroup::kLowerFace, ParamGroup::kUpperFace};
+  const int own_states[] = {317, 200, 240};
+  for (int stage = 0; stage < 3; ++stage) {
+    const StageTrainingSet set = training_set(stage, options);
+    SCOPED_TRACE(::testing::Message() << "stage " << stage);
+    EXPECT_EQ(set.inputs.rows(), own_states[stage] + 2 * options.invariance_states);
+    EXPECT_EQ(set.outputs.rows(), set.inputs.rows());
+    EXPECT_EQ(set.params, group_params(own[stage]));
+    EXPECT_EQ(static_cast<std::size_t>(set.outputs.cols()), set.params.size());
+    EXPECT_TRUE(set.outputs.row(0).isZero(0.0));  // Δb = 0 warps to x_ref
+    EXPECT_TRUE(set.inputs.row(0).isZero(0.0f));
+    EXPECT_GT(set.inputs.cwiseAbs().maxCoeff(), 0.05f);
+  }
+}
+
+TEST(TrainingSet, Avx2WarpGivesTheScalarTrainingSetExactly) {
+  if (!avx2_warp_available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+  const TrackerOptions options;
+  for (int stage = 0; stage < 3; ++stage) {
+    const StageTrainingSet fast = training_set(stage, options, TrainingWarp::kAuto);
+    const StageTrainingSet scalar = training_set(stage, options, TrainingWarp::kScalar);
+    EXPECT_EQ(fast.params, scalar.params);
+    EXPECT_TRUE((fast.inputs.array() == scalar.inputs.array()).all()) << "stage " << stage;
+    EXPECT_TRUE((fast.outputs.array() == scalar.outputs.array()).all()) << "stage " << stage;
+  }
+}
+
+TEST(TrainingSet, RejectsAReferenceOfTheWrongSize) {
+  const Face& f = rendered_face();
+  const StageSpec spec = variant_stages(3).at(0);
+  const std::vector<float> reference(10, 0.0f);
+  EXPECT_THROW(stage_training_set(f.scene->geometry(), f.scene->camera(), f.b0, grey_view(f.grey), spec,
+                                  (*f.layouts)[spec.sfi], reference, TrackerOptions{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace face
