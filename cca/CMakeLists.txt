@@ -3,6 +3,7 @@
 add_library(cca STATIC
   centered_products.cpp
   correlation.cpp
+  lanczos.cpp
   options.cpp
   regression.cpp
   regression_model.cpp
