@@ -7,6 +7,7 @@ add_library(cca STATIC
   options.cpp
   regression.cpp
   regression_model.cpp
+  row_gram.cpp
   spectrum.cpp
 )
 target_include_directories(cca PUBLIC ${PROJECT_SOURCE_DIR})
