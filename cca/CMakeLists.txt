@@ -7,6 +7,7 @@ add_library(cca STATIC
   options.cpp
   regression.cpp
   regression_model.cpp
+  ridge.cpp
   row_gram.cpp
   spectrum.cpp
 )

@@ -10,6 +10,15 @@
 
 namespace cca {
 
+// x·0 is 0 for finite x and NaN for NaN or ±∞, and a sum of zeros is 0: one
+// vectorized reduction (Eigen's allFinite reduces booleans, entry by entry,
+// which on the tracker's 10 MB training matrix took a few milliseconds).
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& x) {
+  using Scalar = typename Derived::Scalar;
+  return (x.derived().array() * Scalar(0)).sum() == Scalar(0);
+}
+
 template <typename Scalar>
 void check_paired_data(
     const char* caller,
@@ -22,7 +31,7 @@ void check_paired_data(
   } else if (first.size() == 0 || second.size() == 0) {
     problem << "empty data (" << first.rows() << "x" << first.cols() << ", "
             << second.rows() << "x" << second.cols() << ")";
-  } else if (!first.allFinite() || !second.allFinite()) {
+  } else if (!all_finite(first) || !all_finite(second)) {
     problem << "data contain NaN or infinity";
   } else {
     return;

@@ -7,6 +7,8 @@
 // (see cca/spectrum.h), which resolves singular values only down to about
 // 1e-7·σ_max; a smaller relative_tolerance is raised to kGramToleranceFloor.
 
+#include <cstddef>
+
 namespace cca {
 
 // Smallest relative singular value the Gram route can tell from rounding
@@ -24,6 +26,26 @@ struct CorrelationOptions {
   // Throws std::invalid_argument naming the offending field.
   void Check() const;
 };
+
+// How fit_regression solves for G (cca/regression.h has the formulas).
+enum class RegressionSolver {
+  // kRidgeCholesky where it gives kSpectral's G (ridge > 0, no energy_kept or
+  // max_rank cut, and weight_by_correlation or at most as many rows as
+  // columns), else kSpectral.
+  kAuto,
+  // Weenink's CCA (paper eq. 6 and 8) through the eigendecomposition of A1's
+  // Gram: the reference, and the only solver for cuts and ridge = 0.
+  kSpectral,
+  // The ridge fit from one Cholesky factorization of the Gram plus λI, with
+  // σ_max from a few Lanczos steps: no eigendecomposition. Needs ridge > 0,
+  // energy_kept = 1 and max_rank = 0.
+  kRidgeCholesky,
+};
+
+// "auto", "spectral", "ridge-cholesky"; parse_regression_solver throws
+// std::invalid_argument naming the accepted names.
+const char* regression_solver_name(RegressionSolver solver);
+RegressionSolver parse_regression_solver(const char* name);
 
 struct RegressionOptions {
   // The tracker's residuals and state changes are both relative to a
@@ -46,9 +68,15 @@ struct RegressionOptions {
   // fit on the kept subspace. Identical when all ρ = 1 (A1 of full row rank,
   // no cuts); once A1 is cut some ρ < 1 and false inflates those directions.
   bool weight_by_correlation = false;
+  // kAuto takes the fast ridge solver wherever it gives the same G.
+  RegressionSolver solver = RegressionSolver::kAuto;
 
-  // Throws std::invalid_argument naming the offending field.
+  // Throws std::invalid_argument naming the offending field, or the solver
+  // with options it cannot honour.
   void Check() const;
+  // The solver fit_regression runs for inputs of `rows` × `cols`: `solver`,
+  // or kAuto resolved as described there.
+  RegressionSolver ResolvedSolver(std::ptrdiff_t rows, std::ptrdiff_t cols) const;
 };
 
 }  // namespace cca

@@ -1,9 +1,11 @@
 #include "cca/regression.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 
 #include "cca/centered_products.h"
 #include "cca/check_data.h"
+#include "cca/ridge.h"
 #include "cca/spectrum.h"
 
 namespace cca {
@@ -32,6 +34,19 @@ RegressionModel Fit(const DataMatrix<Scalar>& inputs,
 
   // A2 = U2 D2 V2ᵀ is m×p with p small: cheap whichever way.
   const ThinSvd s2 = thin_svd(outputs.rowwise() - mean2, tolerance);
+  model.output_rank = static_cast<int>(s2.sigma.size());
+  if (options.ResolvedSolver(inputs.rows(), n) ==
+      RegressionSolver::kRidgeCholesky) {
+    const RidgeSolution ridge =
+        ridge_cholesky(inputs, mean1, outputs.rowwise() - mean2, options.ridge,
+                       GramPrecision::kFloatBlocks);
+    model.G = ridge.G.cast<float>();
+    model.rank = ridge.sigma_max > 0.0
+                     ? static_cast<int>(std::min(inputs.rows(), n))
+                     : 0;
+    model.input_rank = -1;  // not computed: no decomposition of A1
+    return model;
+  }
   // A1 = U1 D1 V1ᵀ through the Gram of its short side: `wide` keeps U1 (m×r),
   // otherwise V1 (n×r); the other factor stays implicit, A1·V1·D1⁻¹ or
   // A1ᵀ·U1·D1⁻¹, and is only ever applied to thin matrices.
@@ -44,7 +59,6 @@ RegressionModel Fit(const DataMatrix<Scalar>& inputs,
       truncated_rank(s1.sigma, options.energy_kept, options.max_rank);
   model.rank = static_cast<int>(rank);
   model.input_rank = static_cast<int>(s1.sigma.size());
-  model.output_rank = static_cast<int>(s2.sigma.size());
   if (rank == 0 || model.output_rank == 0) return model;
 
   const Eigen::VectorXd sigma = s1.sigma.head(rank);

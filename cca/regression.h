@@ -13,9 +13,18 @@
 // (relative_tolerance, energy_kept, max_rank) or damped (ridge); check it with
 // relative_prediction_error on held-out samples.
 //
-// Cost: one m×m Gram of A1 in double, built over column blocks (cca/spectrum.h
-// says why that is accurate enough), its eigendecomposition, and G = A1ᵀ·Y for
-// an m×p matrix Y; no n×n matrix is formed. When m > n the n×n Gram is used.
+// Solvers (RegressionOptions::solver):
+// - kSpectral, Weenink's route: one m×m Gram of A1 in double, built over
+//   column blocks (cca/spectrum.h says why that is accurate enough), its
+//   eigendecomposition, and G = A1ᵀ·Y for an m×p matrix Y; no n×n matrix is
+//   formed. When m > n the n×n Gram is used.
+// - kRidgeCholesky, with ridge > 0 and no cuts: G = A1ᵀ·(A1·A1ᵀ + λI)⁻¹·A2,
+//   λ = ridge·σ_max², from one Cholesky factorization and a few Lanczos
+//   steps for σ_max (cca/ridge.h); for float data the Gram's products are
+//   summed in float over short blocks. It is kSpectral's G with
+//   weight_by_correlation, and kSpectral's G without it whenever every ρ = 1
+//   (the tracker: n ≫ m), to within the float rounding of the Gram
+//   (tests/cca/ridge_test.cpp bounds the difference); kAuto picks it there.
 
 #include <Eigen/Core>
 
@@ -28,10 +37,13 @@ struct RegressionModel {
   Eigen::RowVectorXf input_mean;   // n; r̄ removed before r·G (0 if uncentred)
   Eigen::RowVectorXf output_mean;  // p; Δb̄ added after (0 if uncentred)
   int rank = 0;         // singular directions of A1 used, after truncation
+                        // (kRidgeCholesky: min(m, n), all of them damped; 0 if A1 = 0)
   int input_rank = 0;   // numerical rank of A1, before energy/max_rank cuts
+                        // (kRidgeCholesky: -1, not computed)
   int output_rank = 0;  // numerical rank of A2
   // Canonical correlations between the kept A1 subspace and A2, descending.
   // All ≈ 1 when the kept subspace contains A2's columns (n ≥ m, no cuts).
+  // Empty with kRidgeCholesky, which does not compute them.
   Eigen::VectorXd correlations;
 
   // (r − input_mean)·G + output_mean; throws std::invalid_argument on a

@@ -1,6 +1,8 @@
-// The training data of each stage (track/training_set.h) on a rendered face:
-// its rows, and the AVX2 warp giving the scalar reference's training set
-// exactly.
+// The training data of each stage (track/training_set.h) and the G fitted on
+// it, on a rendered face: the AVX2 warp gives the scalar reference's training
+// set exactly, and the default (fast) regression solver gives the spectral
+// reference's G to float precision, predicting held-out states as well.
+#include "cca/regression.h"
 #include "sfi/warp_avx2.h"
 #include "synth/background.h"
 #include "synth/face_texture.h"
@@ -14,7 +16,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <iomanip>
 #include <memory>
+#include <sstream>
+#include <string>
 
 namespace face {
 namespace {
@@ -45,6 +50,12 @@ const Face& rendered_face() {
     return f;
   }();
   return face;
+}
+
+std::string scientific(double value) {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(2) << value;
+  return out.str();
 }
 
 StageTrainingSet training_set(int stage, const TrackerOptions& options, TrainingWarp warp = TrainingWarp::kAuto) {
@@ -91,6 +102,42 @@ TEST(TrainingSet, RejectsAReferenceOfTheWrongSize) {
   EXPECT_THROW(stage_training_set(f.scene->geometry(), f.scene->camera(), f.b0, grey_view(f.grey), spec,
                                   (*f.layouts)[spec.sfi], reference, TrackerOptions{}),
                std::invalid_argument);
+}
+
+// The tracker's default regression (the ridge-Cholesky solver) against the
+// spectral reference (Weenink's CCA) on every stage of the default variant.
+// Held-out states come from another seed's grid around the same frame.
+TEST(TrainedFace, DefaultSolverGivesTheSpectralG) {
+  const TrackerOptions options;
+  TrackerOptions held_out = options;
+  held_out.seed = 99;
+  cca::RegressionOptions reference = options.regression;
+  reference.solver = cca::RegressionSolver::kSpectral;
+  for (int stage = 0; stage < 3; ++stage) {
+    SCOPED_TRACE(::testing::Message() << "stage " << stage);
+    const StageTrainingSet set = training_set(stage, options);
+    const StageTrainingSet test = training_set(stage, held_out);
+    ASSERT_EQ(options.regression.ResolvedSolver(set.inputs.rows(), set.inputs.cols()),
+              cca::RegressionSolver::kRidgeCholesky);
+    const cca::RegressionModel fast = cca::fit_regression(set.inputs, set.outputs, options.regression);
+    const cca::RegressionModel exact = cca::fit_regression(set.inputs, set.outputs, reference);
+    // G is stored in float: measured differences are a few 1e-7
+    // (--gtest_output=xml:FILE records them).
+    const double g_difference = (fast.G - exact.G).norm() / exact.G.norm();
+    EXPECT_LT(g_difference, 1e-5);
+    const Eigen::MatrixXf predicted_fast = fast.predict_rows(test.inputs);
+    const Eigen::MatrixXf predicted_exact = exact.predict_rows(test.inputs);
+    const double db_difference = (predicted_fast - predicted_exact).norm() / predicted_exact.norm();
+    EXPECT_LT(db_difference, 1e-5);
+    const double error_fast = cca::relative_prediction_error(fast, test.inputs, test.outputs);
+    const double error_exact = cca::relative_prediction_error(exact, test.inputs, test.outputs);
+    EXPECT_LE(error_fast, error_exact * (1 + 1e-5));
+    const std::string stage_name = "stage" + std::to_string(stage);
+    RecordProperty(stage_name + "_relative_G_difference", scientific(g_difference));
+    RecordProperty(stage_name + "_held_out_relative_db_difference", scientific(db_difference));
+    RecordProperty(stage_name + "_held_out_error_spectral", scientific(error_exact));
+    RecordProperty(stage_name + "_held_out_error_fast", scientific(error_fast));
+  }
 }
 
 }  // namespace
