@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(cca-microbench main.cpp)
+add_executable(cca-microbench main.cpp training_bench.cpp)
 target_link_libraries(cca-microbench PRIVATE facetrack benchmark::benchmark cca_warnings)

@@ -1,45 +1,23 @@
 // cca-microbench: per-function CPU costs of the tracker's hot paths (Google
 // Benchmark): the host step (patch maps), the warp, the fused warp + residual,
-// the r·G product, one tracked frame, and training, each of the per-pixel
+// the r·G product, one tracked frame, and training (training_bench.cpp), each of the per-pixel
 // ones scalar and, where the CPU has it, AVX2 (sfi/warp_avx2.h). Figures go
 // to docs/.
+#include "fixture.h"
+
 #include "backend/cpu_backend.h"
 #include "backend/thread_pool.h"
 #include "model/face_geometry.h"
-#include "model/model_locator.h"
-#include "model/wfm_parser.h"
 #include "track/sfi_sampler.h"
 #include "sfi/warp_avx2.h"
 #include "track/tracker.h"
 
 #include <benchmark/benchmark.h>
-#include <opencv2/imgproc.hpp>
 
 namespace {
 
 using namespace face;
-
-struct Fixture {
-  CandideModel model = load_wfm(locate_model(""));
-  FaceGeometry geometry{model, {}};
-  std::shared_ptr<const SfiLayouts> layouts = SfiLayouts::build(model);
-  cv::Mat frame;
-  Camera camera = Camera::default_for(360, 288);
-  State b0 = State::Zero();
-
-  Fixture() {
-    // A textured frame; the face covers about 130 px like the paper's video.
-    frame.create(288, 360, CV_8UC1);
-    cv::RNG rng(1);
-    rng.fill(frame, cv::RNG::UNIFORM, 0, 256);
-    cv::GaussianBlur(frame, frame, {0, 0}, 1.5);
-    b0[kTz] = 3.4f;
-  }
-  static Fixture& get() {
-    static Fixture f;
-    return f;
-  }
-};
+using microbench::Fixture;
 
 void BM_PatchMaps(benchmark::State& state) {
   Fixture& f = Fixture::get();
@@ -167,17 +145,6 @@ void BM_ThreadPoolRun(benchmark::State& state) {
   state.SetLabel(std::to_string(pool.workers()) + " workers, 64 empty items");
 }
 
-void BM_Training(benchmark::State& state) {
-  Fixture& f = Fixture::get();
-  TrackerOptions options;
-  options.variant = static_cast<int>(state.range(0));
-  for (auto _ : state) {
-    Tracker tracker(f.geometry, f.camera, f.b0, f.frame, options, f.layouts);
-    benchmark::DoNotOptimize(tracker.state().data());
-  }
-  state.SetLabel("variant " + std::to_string(options.variant) + ", all models");
-}
-
 BENCHMARK(BM_PatchMaps)->DenseRange(0, 2);
 BENCHMARK(BM_Warp)->DenseRange(0, 2);
 BENCHMARK(BM_WarpResidual)->DenseRange(0, 2);
@@ -187,7 +154,6 @@ BENCHMARK(BM_SolveScalar)->Args({0, 6})->Args({1, 5})->Args({2, 4});
 BENCHMARK(BM_SolveAvx2Fused)->Args({0, 6})->Args({1, 5})->Args({2, 4});
 BENCHMARK(BM_TrackFrame)->ArgsProduct({{1, 2, 3}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ThreadPoolRun)->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK(BM_Training)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
 // tracker on one or more videos, advanced together on one backend.
 #include "backend_choice.h"
+#include "cca/options.h"
 #include "common/initial_face.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
@@ -28,6 +29,7 @@ struct Arguments {
   bool relocate = true;           // look for a lost face with the detector
   int max_frames = 0;  // 0 = the whole video
   std::string profile_json;  // --profile FILE.json: device time per shader, stage and frame
+  std::string regression_solver = cca::regression_solver_name(cca::RegressionSolver::kAuto);
   face::TrackerOptions tracker;
 };
 
@@ -85,7 +87,9 @@ int run(const Arguments& args) {
                                                              face::VideoCodec::kH264);
   }
 
-  face::MultiTracker tracker(args.tracker, face::tools::choose_backend(args.backend, args.device, layouts), layouts);
+  face::TrackerOptions options = args.tracker;
+  options.regression.solver = cca::parse_regression_solver(args.regression_solver.c_str());
+  face::MultiTracker tracker(options, face::tools::choose_backend(args.backend, args.device, layouts), layouts);
   for (size_t s = 0; s < streams.size(); ++s) {
     const face::FaceGeometry geometry(model, inits[s].shape_units);
     tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
@@ -188,6 +192,10 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
+  app.add_option("--regression-solver", args.regression_solver,
+                 "how G is fitted: auto (ridge-cholesky wherever it gives spectral's G), spectral (Weenink's CCA, "
+                 "the reference) or ridge-cholesky")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "spectral", "ridge-cholesky"}));
   app.add_flag("--relocate,!--no-relocate", args.relocate,
                "after losing the face, look for it with the detector (and retrain when it has changed); "
                "default on, off = wait for it where it was last seen");
