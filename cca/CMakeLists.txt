@@ -3,9 +3,12 @@
 add_library(cca STATIC
   centered_products.cpp
   correlation.cpp
+  lanczos.cpp
   options.cpp
   regression.cpp
   regression_model.cpp
+  ridge.cpp
+  row_gram.cpp
   spectrum.cpp
 )
 target_include_directories(cca PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

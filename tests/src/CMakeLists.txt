@@ -17,3 +17,4 @@ target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR
 cca_add_test(whole_frame_test SOURCES whole_frame_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
+cca_add_test(training_set_test SOURCES training_set_test.cpp LIBS facetrack facesynth)
