@@ -6,6 +6,7 @@ add_library(facesynth STATIC
   face_features.cpp
   face_renderer.cpp
   face_texture.cpp
+  lighting.cpp
   noise.cpp
   overlay.cpp
   overlay_video.cpp

@@ -18,10 +18,16 @@ void DegradationOptions::Check() const {
     throw std::invalid_argument("the occlusion range must satisfy 0 <= start < end <= 1");
   if (!(occlusion_size > 0.0f && occlusion_size <= 2.0f))
     throw std::invalid_argument("--occlusion-size must be in (0, 2] face widths");
+  lighting.Check();
 }
 
-Degrader::Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed)
-    : options_(options), frames_(frames), fps_(fps), seed_(seed) {
+Degrader::Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed,
+                   double shadow_edge_x, double shadow_soft_px)
+    : options_(options),
+      frames_(frames),
+      fps_(fps),
+      seed_(seed),
+      lighting_(options.lighting, frames, fps, seed, shadow_edge_x, shadow_soft_px) {
   options_.Check();
   Uniform uniform(seed ^ 0x9a1dU);
   // Exposure and lighting drift over several seconds.
@@ -77,6 +83,7 @@ float Degrader::apply(int f, cv::Mat& bgr, const cv::Mat& face_mask,
   const float hidden = occlude(f, bgr, face_mask, vertices_in_image);
   const double gain = gain_.at(f);
   if (gain != 1.0) bgr.convertTo(bgr, CV_8UC3, gain);
+  lighting_.apply(f, bgr, vertices_in_image);
   if (options_.noise_sigma > 0.0f) {
     // One noise value per pixel for all three channels: grey-level noise.
     cv::RNG rng(0x0015eULL * (seed_ + 1) + static_cast<std::uint64_t>(f));

@@ -1,8 +1,11 @@
 #pragma once
 // What a real camera and scene do to the clean rendering, each optional and
 // deterministic for the seed: a moving occluder passing over part of the face,
-// slow multiplicative brightness drift, and grey-level Gaussian sensor noise
-// (applied in that order; lossy encoding comes after, in the video writer).
+// slow multiplicative brightness drift, lighting changes (synth/lighting.h) and
+// grey-level Gaussian sensor noise (applied in that order; lossy encoding
+// comes after, in the video writer).
+
+#include "synth/lighting.h"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -19,13 +22,16 @@ struct DegradationOptions {
   float occlusion_start = 0.4f;  // when it starts crossing, as a fraction of the sequence
   float occlusion_end = 0.6f;    // when it has crossed
   float occlusion_size = 0.6f;   // its width as a fraction of the face's width in the image
+  LightingOptions lighting;      // gain swings, side light, flicker, a cast shadow
 
   void Check() const;  // throws std::invalid_argument with a one-line reason
 };
 
 class Degrader {
  public:
-  Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed);
+  // `shadow_edge_x`, `shadow_soft_px`: where the lighting's cast shadow has its edge (Lighting).
+  Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed, double shadow_edge_x,
+           double shadow_soft_px);
 
   // Degrades frame `f` in place. `face_mask` (CV_8U) marks the face's pixels
   // and `vertices_in_image` its mesh, to aim the occluder. Returns the fraction
@@ -40,6 +46,7 @@ class Degrader {
   double fps_;
   std::uint32_t seed_;
   std::vector<double> gain_;      // per frame
+  Lighting lighting_;
   float occluder_height_ = 0.5f;  // crossing height within the face's box, 0 top .. 1 bottom
   cv::Mat occluder_texture_;
 };

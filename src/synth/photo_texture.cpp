@@ -1,9 +1,11 @@
 #include "synth/photo_texture.h"
 
 #include "io/init_json.h"
+#include "model/face_geometry.h"
 #include "model/mesh_orientation.h"
 #include "synth/face_renderer.h"
 #include "synth/paint.h"
+#include "track/init_fit.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -41,20 +43,31 @@ cv::Mat photo_texture(const CandideModel& model, const TextureSpace& space, cons
   return out;
 }
 
-cv::Mat photo_texture_from_files(const CandideModel& model, const TextureSpace& space,
-                                 const std::filesystem::path& photo, const std::filesystem::path& init_json) {
-  const InitSpec init = read_init_json(init_json);
-  if (!init.vertices_2d) {
-    if (init.landmarks68)
-      throw std::runtime_error("photo textures from landmarks68 need the landmark fit; give vertices_2d (in '" +
-                               init_json.string() + "')");
-    throw std::runtime_error("'" + init_json.string() + "' has no vertices_2d to place the mesh on the photo");
-  }
+cv::Mat read_photo(const std::filesystem::path& photo) {
   if (!std::filesystem::is_regular_file(photo))
     throw std::runtime_error("texture photo '" + photo.string() + "' does not exist");
   const cv::Mat image = cv::imread(photo.string(), cv::IMREAD_COLOR);
   if (image.empty()) throw std::runtime_error("cannot read '" + photo.string() + "' as an image");
-  return photo_texture(model, space, image, *init.vertices_2d);
+  return image;
+}
+
+cv::Mat photo_texture_from_files(const CandideModel& model, const TextureSpace& space,
+                                 const std::filesystem::path& photo, const std::filesystem::path& init_json) {
+  const InitSpec init = read_init_json(init_json);
+  if (!init.vertices_2d && !init.landmarks68)
+    throw std::runtime_error("'" + init_json.string() + "' has neither vertices_2d nor landmarks68 to place the mesh on the photo");
+  const cv::Mat image = read_photo(photo);
+  if (init.vertices_2d) return photo_texture(model, space, image, *init.vertices_2d);
+  // The mesh the landmark fit puts on the photo (track/init_fit.h).
+  InitialFace fitted;
+  try {
+    fitted = resolve_init(init, model, image.size());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("the landmarks68 of '" + init_json.string() + "' cannot place the mesh: " + e.what());
+  }
+  std::vector<Eigen::Vector2f> vertices;
+  FaceGeometry(model, fitted.shape_units).vertices_in_image(fitted.state, fitted.camera, vertices);
+  return photo_texture(model, space, image, vertices);
 }
 
 }  // namespace face::synth

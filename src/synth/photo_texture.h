@@ -19,9 +19,15 @@ namespace face::synth {
 cv::Mat photo_texture(const CandideModel& model, const TextureSpace& space, const cv::Mat& photo_bgr,
                       const std::vector<Eigen::Vector2f>& vertices_in_photo);
 
-// Reads the photo and its INIT.json; throws std::runtime_error with one clear
-// line when either is missing or malformed, or the JSON has no vertices_2d.
+// Reads the photo and its INIT.json, whose vertices_2d place the mesh on the
+// photo, or else its landmarks68 through the landmark fit (track/init_fit.h).
+// Throws std::runtime_error with one clear line when either file is missing or
+// malformed, or the JSON has neither, or its landmarks cannot be fitted.
 cv::Mat photo_texture_from_files(const CandideModel& model, const TextureSpace& space,
                                  const std::filesystem::path& photo, const std::filesystem::path& init_json);
+
+// The photo as an 8-bit BGR image; throws std::runtime_error naming it when it
+// is missing or unreadable.
+cv::Mat read_photo(const std::filesystem::path& photo);
 
 }  // namespace face::synth

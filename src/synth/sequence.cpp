@@ -25,14 +25,29 @@ constexpr const char* kExtraColumns = ",occluded,occluded_fraction";
 cv::Mat face_texture(const CandideModel& model, const SynthOptions& options) {
   const TextureSpace space = TextureSpace::for_model(model);
   if (options.texture_photo.empty()) return procedural_face_texture(model, space, options.trajectory.seed);
+  if (!options.texture_vertices.empty())
+    return photo_texture(model, space, read_photo(options.texture_photo), options.texture_vertices);
   return photo_texture_from_files(model, space, options.texture_photo, options.texture_init);
 }
 
 Scene make_scene(const CandideModel& model, const SynthOptions& options) {
   options.Check();  // before any work
+  Camera camera = Camera::default_for(options.width, options.height);
+  if (options.focal_px > 0.0f) camera.focal_px = options.focal_px;
   return Scene(model, std::vector<float>(model.shape_units.size(), 0.0f), face_texture(model, options),
-               procedural_background(cv::Size(options.width, options.height), options.trajectory.seed),
-               Camera::default_for(options.width, options.height));
+               procedural_background(cv::Size(options.width, options.height), options.trajectory.seed), camera);
+}
+
+// The image column of the face's centre at rest (its box's middle).
+double rest_centre_x(const Scene& scene, float face_px) {
+  std::vector<Eigen::Vector2f> vertices;
+  scene.geometry().vertices_in_image(scene.rest_state(face_px), scene.camera(), vertices);
+  float lo = vertices.at(0).x(), hi = lo;
+  for (const auto& v : vertices) {
+    lo = std::min(lo, v.x());
+    hi = std::max(hi, v.x());
+  }
+  return 0.5 * (static_cast<double>(lo) + hi);
 }
 
 void write_truth_row(std::ostream& out, const TrackRow& row, float occluded_fraction) {
@@ -54,15 +69,22 @@ void SynthOptions::Check() const {
   if (!(face_px >= 24.0f && face_px <= largest))
     throw std::invalid_argument("--face-px must be in [24, " + std::to_string(static_cast<int>(largest)) + "] for a " +
                                 std::to_string(width) + "x" + std::to_string(height) + " frame");
-  if (texture_photo.empty() != texture_init.empty())
+  const bool placed = !texture_init.empty() || !texture_vertices.empty();
+  if (texture_photo.empty() == placed)
     throw std::invalid_argument("--texture-photo and --texture-init go together");
+  if (!texture_vertices.empty() && !texture_init.empty())
+    throw std::invalid_argument("the photo's mesh comes from texture_init or texture_vertices, not both");
+  if (!(focal_px == 0.0f || (focal_px >= 0.2f * static_cast<float>(width) && focal_px <= 20.0f * static_cast<float>(width))))
+    throw std::invalid_argument("--focal-px must be 0 (the frame width) or in [0.2, 20] frame widths");
   trajectory.Check();
   degradation.Check();
 }
 
 SyntheticSequence::SyntheticSequence(const CandideModel& model, const SynthOptions& options)
     : scene_(make_scene(model, options)),
-      degrader_(options.degradation, options.trajectory.frames, options.trajectory.fps, options.trajectory.seed) {
+      // The cast shadow's edge: down the middle of the face at rest, a quarter of it wide.
+      degrader_(options.degradation, options.trajectory.frames, options.trajectory.fps, options.trajectory.seed,
+                rest_centre_x(scene_, options.face_px), 0.25 * options.face_px) {
   states_ = make_trajectory(options.trajectory, scene_.rest_state(options.face_px), scene_.geometry().face_width());
 }
 

@@ -26,7 +26,9 @@ struct SynthOptions {
   float face_px = 120.0f;                  // face width in pixels at the rest depth (100-140 like the paper's)
   OutputCodec codec = OutputCodec::kH264;  // lossy like real video; kLossless for exact pixels
   std::filesystem::path texture_photo;     // optional photo texture ...
-  std::filesystem::path texture_init;      // ... and its INIT.json with vertices_2d
+  std::filesystem::path texture_init;      // ... and its INIT.json (vertices_2d or landmarks68), or:
+  std::vector<Eigen::Vector2f> texture_vertices;  // the mesh on the photo given directly (113 points)
+  float focal_px = 0.0f;                   // the camera's focal length (0: the contract's default, the width)
   bool overlay = false;                    // also write overlay.* with the true mesh drawn
   TrajectoryOptions trajectory;            // motion, and the seed for everything
   DegradationOptions degradation;

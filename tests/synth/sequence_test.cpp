@@ -162,7 +162,7 @@ TEST(PhotoTexture, RecoversTheTextureOfARenderedFace) {
   EXPECT_LT(cv::norm(a(face_box), b(face_box), cv::NORM_L1) / static_cast<double>(face_box.area() * 3), 6.0);
 }
 
-TEST(PhotoTexture, LandmarksOnlyInitAsksForVertices) {
+TEST(PhotoTexture, LandmarksThatCannotBeFittedAreNamed) {
   TempDir dir;
   std::filesystem::create_directories(dir.path());
   const auto json_path = dir.path() / "init.json", photo_path = dir.path() / "photo.png";
@@ -175,9 +175,9 @@ TEST(PhotoTexture, LandmarksOnlyInitAsksForVertices) {
     photo_texture_from_files(model, TextureSpace::for_model(model), photo_path, json_path);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("photo textures from landmarks68 need the landmark fit; give vertices_2d"),
-              std::string::npos)
-        << e.what();
+    // 68 copies of one point: degenerate.
+    EXPECT_NE(std::string(e.what()).find("cannot place the mesh"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(json_path.string()), std::string::npos) << e.what();
   }
 }
 
@@ -195,6 +195,9 @@ TEST(SynthOptions, CheckRejectsNonsense) {
   rejects([](SynthOptions& o) { o.trajectory.frames = -3; });
   rejects([](SynthOptions& o) { o.degradation.noise_sigma = -1.0f; });
   rejects([](SynthOptions& o) { o.degradation.occlusion_end = 0.2f; });
+  rejects([](SynthOptions& o) { o.degradation.lighting.gain_swing = 1.5f; });
+  rejects([](SynthOptions& o) { o.focal_px = 10.0f; });
+  rejects([](SynthOptions& o) { o.texture_vertices.assign(113, Eigen::Vector2f::Zero()); });  // no photo
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "io/video.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -127,18 +128,20 @@ TEST_F(CcaSynthCli, UnwritableOutFailsWithOneLine) {
   EXPECT_EQ(entries(dir_), 1);  // only the file we made
 }
 
-TEST_F(CcaSynthCli, LandmarksOnlyPhotoInitAsksForVertices) {
+// A landmarks68 INIT.json places the photo's mesh through the landmark fit;
+// landmarks it cannot fit (68 copies of one point) fail with one line.
+TEST_F(CcaSynthCli, PhotoInitLandmarksThatCannotBeFittedFailWithOneLine) {
   std::ofstream(dir_ / "init.json") << "{\"landmarks68\": [" << [] {
     std::string s;
     for (int i = 0; i < 68; ++i) s += std::string(i ? "," : "") + "[1,2]";
     return s;
   }() << "]}";
-  std::ofstream(dir_ / "photo.png") << "not really";
+  cv::imwrite((dir_ / "photo.png").string(), cv::Mat(64, 64, CV_8UC3, cv::Scalar(90, 120, 200)));
   const ToolRun r = run("--frames 3 --texture-photo '" + (dir_ / "photo.png").string() + "' --texture-init '" +
                         (dir_ / "init.json").string() + "' --out '" + (dir_ / "out").string() + "'");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("need the landmark fit; give vertices_2d"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot place the mesh"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 

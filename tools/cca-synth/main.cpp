@@ -3,9 +3,12 @@
 
 #include "common/progress.h"
 #include "common/tool_main.h"
+#include "detect/auto_init.h"
+#include "model/face_geometry.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
 #include "synth/overlay_video.h"
+#include "synth/photo_texture.h"
 #include "synth/sequence.h"
 
 #include <CLI/CLI.hpp>
@@ -42,6 +45,22 @@ void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec) {
   app.add_option("--noise", d.noise_sigma, "Grey-level Gaussian noise sigma (0-255 units)")->capture_default_str();
   app.add_option("--gain-drift", d.gain_drift, "Slow brightness drift, largest relative change (0.2 = +-20%)")
       ->capture_default_str();
+  auto& l = d.lighting;
+  app.add_option("--gain-swing", l.gain_swing, "Global gain swings +-this (0.3 = +-30%), sinusoidally from frame 0")
+      ->capture_default_str();
+  app.add_option("--gain-swing-period", l.gain_swing_period_s, "Seconds per gain-swing cycle")->capture_default_str();
+  app.add_option("--side-light", l.side_light,
+                 "A light moving across the face: its sides +-this brighter/darker at the extremes (0.4 = +-40%)")
+      ->capture_default_str();
+  app.add_option("--side-light-period", l.side_light_period_s,
+                 "Seconds per side-light cycle (one sweep across the face takes half)")
+      ->capture_default_str();
+  app.add_option("--flicker", l.flicker, "Per-frame random gain in [1-this, 1+this]")->capture_default_str();
+  app.add_option("--shadow", l.shadow_depth,
+                 "A cast shadow, edge fixed down the middle of the face at rest: image-left side this much darker")
+      ->capture_default_str();
+  app.add_option("--shadow-fade", l.shadow_fade_s, "Seconds the shadow takes to deepen from 0 (0: there from frame 0)")
+      ->capture_default_str();
   app.add_flag("--occlusion", d.occlusion, "An occluder crosses the face during the occlusion range");
   app.add_option("--occlusion-start", d.occlusion_start, "Occlusion starts, as a fraction of the sequence")
       ->capture_default_str();
@@ -50,8 +69,25 @@ void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec) {
   app.add_option("--occlusion-size", d.occlusion_size, "Occluder width, in face widths")->capture_default_str();
   app.add_option("--codec", codec, "h264 (.mp4), mjpeg (.avi) or none (lossless FFV1 .avi)")->capture_default_str();
   app.add_option("--texture-photo", o.texture_photo, "Take the face texture from this photo ...");
-  app.add_option("--texture-init", o.texture_init, "... placed by the vertices_2d of this INIT.json");
+  app.add_option("--texture-init", o.texture_init,
+                 "... placed by the vertices_2d (or the fitted landmarks68) of this INIT.json, or auto: by dlib's "
+                 "landmarks on the photo");
+  app.add_option("--focal-px", o.focal_px, "Camera focal length in pixels (0: the frame width, the contract's default)")
+      ->capture_default_str();
   app.add_flag("--overlay", o.overlay, "Also write overlay.mp4|.avi with the true mesh drawn");
+}
+
+// --texture-init auto: the mesh dlib's landmarks put on the photo.
+void place_texture_by_dlib(const face::CandideModel& model, SynthOptions& o) {
+  const cv::Mat photo = face::synth::read_photo(o.texture_photo);
+  face::AutoInitOptions init_options;
+  init_options.detector = face::DetectorKind::kDlib;
+  face::AutoInitializer detector(model, init_options);
+  const auto found = detector.initialize(photo);
+  if (!found) throw std::runtime_error("--texture-init auto: " + detector.why_not() + " in '" + o.texture_photo.string() + "'");
+  face::FaceGeometry(model, found->face.shape_units).vertices_in_image(found->face.state, found->face.camera, o.texture_vertices);
+  o.texture_init.clear();
+  std::cerr << "cca-synth: the photo's mesh placed by dlib's landmarks (fit rms " << found->face.fit_rms_px << " px)\n";
 }
 
 }  // namespace
@@ -88,8 +124,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     options.codec = face::synth::parse_codec(codec);
-    options.Check();
     const face::CandideModel model = face::load_wfm(face::locate_model(model_path));
+    if (options.texture_init == "auto") place_texture_by_dlib(model, options);
+    options.Check();
     const auto start = std::chrono::steady_clock::now();
     face::tools::Progress progress("cca-synth", options.trajectory.frames);
     const auto video =
