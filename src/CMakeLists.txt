@@ -23,6 +23,8 @@ add_library(facetrack STATIC
   track/init_fit.cpp
   track/loss_check.cpp
   track/multi_tracker.cpp
+  track/photometric.cpp
+  track/photometric_backend.cpp
   track/sfi_sampler.cpp
   track/stages.cpp
   track/tracker.cpp

@@ -28,6 +28,7 @@ void TrackerOptions::Check() const {
   if (train_invariance && invariance_states < 1 + 2 * static_cast<int>(std::size(kGridLevels)) * kPoseSize)
     fail("invariance_states must cover the single-axis sweeps of the pose group");
   regression.Check();
+  photometric.Check();
 }
 
 }  // namespace face

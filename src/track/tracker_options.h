@@ -2,6 +2,7 @@
 // Everything that tunes the tracker, with the paper's values as defaults.
 
 #include "cca/options.h"
+#include "track/photometric_options.h"
 #include "track/state_limits.h"
 
 namespace face {
@@ -38,6 +39,9 @@ struct TrackerOptions {
   // to ignore what the pose stage left over (the paper trains each group alone).
   bool train_invariance = true;
   int invariance_states = 120;  // states per other group (training time grows with their square)
+  // Brightness changes: zero-target training rows and/or a basis projected
+  // out of every residual (track/photometric_options.h). Default: neither.
+  PhotometricOptions photometric;
   // How G is regularized: A1 has far more columns than rows, so the plain fit
   // interpolates the training set; damping its small singular directions is
   // what makes G generalize to frames it has not seen.

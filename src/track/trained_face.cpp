@@ -1,5 +1,6 @@
 #include "track/trained_face.h"
 
+#include "track/photometric.h"
 #include "track/training_grid.h"
 
 #include <algorithm>
@@ -43,12 +44,14 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     Eigen::MatrixXf inputs(m, n);   // A1: residual rows (0 at invalid pixels)
     Eigen::MatrixXd outputs(m, p);  // A2: Δb rows
     std::vector<float> sample(n), residual(n);
+    const BrightnessTraining brightness(options.photometric, spec.sfi, layout, geometry.model());
     for (int row = 0; row < m; ++row) {
       patch_maps_at(geometry, camera, b0 + deltas[row], layout, maps);
-      warp_residual(layout, maps, frame, reference, sample, residual);
+      brightness.residual(maps, frame, reference, sample, residual);
       inputs.row(row) = Eigen::Map<const Eigen::RowVectorXf>(residual.data(), n);
       for (int k = 0; k < p; ++k) outputs(row, k) = deltas[row][stage.params[k]];
     }
+    brightness.append_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi), inputs, outputs);
     stage.regression = cca::fit_regression(inputs, outputs, options.regression);
     out.stages.push_back(std::move(stage));
   }

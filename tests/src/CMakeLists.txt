@@ -12,3 +12,4 @@ cca_add_test(thread_pool_test SOURCES thread_pool_test.cpp LIBS facetrack)
 cca_add_test(cpu_backend_threads_test SOURCES cpu_backend_threads_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
+cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)

@@ -14,6 +14,7 @@
 #include "synth/overlay.h"
 #include "track/init_fit.h"
 #include "track/multi_tracker.h"
+#include "track/photometric_backend.h"
 
 #include <iostream>
 #include <memory>
@@ -29,7 +30,21 @@ struct Arguments {
   int max_frames = 0;  // 0 = the whole video
   std::string profile_json;  // --profile FILE.json: device time per shader, stage and frame
   face::TrackerOptions tracker;
+  std::string photometric_augment = "gradient", photometric_normalize = "none", photometric_stats = "none";
 };
+
+// The backend, or the CPU photometric prototype when a normalization asks for it.
+std::unique_ptr<face::TrackingBackend> make_backend(const Arguments& args, const face::CandideModel& model,
+                                                    std::shared_ptr<const face::SfiLayouts> layouts) {
+  const face::PhotometricBackendOptions photometric{args.tracker.photometric.normalize,
+                                                    face::parse_photometric_basis(args.photometric_stats)};
+  if (photometric.solve == face::PhotometricBasis::kNone && photometric.stats == face::PhotometricBasis::kNone)
+    return face::tools::choose_backend(args.backend, args.device, layouts);
+  if (args.backend != "cpu" && args.backend != "auto")
+    throw std::runtime_error("--photometric-normalize and --photometric-stats run on the CPU prototype only (not --backend " +
+                             args.backend + ")");
+  return std::make_unique<face::PhotometricCpuBackend>(std::move(layouts), model, photometric);
+}
 
 // One video being tracked: its reader, outputs and latest frame.
 struct Stream {
@@ -64,8 +79,10 @@ void check_counts(const Arguments& args) {
     throw std::runtime_error("give one --overlay for every video, or none");
 }
 
-int run(const Arguments& args) {
+int run(Arguments& args) {
   check_counts(args);
+  args.tracker.photometric.augment_basis = face::parse_photometric_basis(args.photometric_augment);
+  args.tracker.photometric.normalize = face::parse_photometric_basis(args.photometric_normalize);
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
   std::vector<Stream> streams(args.videos.size());
@@ -85,7 +102,7 @@ int run(const Arguments& args) {
                                                              face::VideoCodec::kH264);
   }
 
-  face::MultiTracker tracker(args.tracker, face::tools::choose_backend(args.backend, args.device, layouts), layouts);
+  face::MultiTracker tracker(args.tracker, make_backend(args, model, layouts), layouts);
   for (size_t s = 0; s < streams.size(); ++s) {
     const face::FaceGeometry geometry(model, inits[s].shape_units);
     tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
@@ -191,6 +208,19 @@ int main(int argc, char** argv) {
   app.add_flag("--relocate,!--no-relocate", args.relocate,
                "after losing the face, look for it with the detector (and retrain when it has changed); "
                "default on, off = wait for it where it was last seen");
+  app.add_option("--photometric-train", args.tracker.photometric.augment_states,
+                 "zero-target training rows of brightness changes per stage (0: none)")
+      ->capture_default_str();
+  app.add_option("--photometric-augment", args.photometric_augment,
+                 "what those rows change: gain (gain, offset), gradient (also linear gradients), regions (per band)")
+      ->capture_default_str();
+  app.add_option("--photometric-normalize", args.photometric_normalize,
+                 "project a brightness basis (none, gain, gradient, regions) out of every residual, in training and "
+                 "tracking; CPU prototype backend")
+      ->capture_default_str();
+  app.add_option("--photometric-stats", args.photometric_stats,
+                 "project it out of the loss test's residual only (none, gain, gradient, regions); CPU prototype")
+      ->capture_default_str();
   face::tools::add_profile_option(app, args.profile_json);
   app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });

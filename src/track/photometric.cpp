@@ -1,0 +1,228 @@
+#include "track/photometric.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace face {
+namespace {
+
+constexpr int kMaxBasis = 6;
+
+// Band of the kRegions basis: 0 left, 1 middle, 2 right.
+int band_of(float u) { return u < -1.0f / 3.0f ? 0 : (u > 1.0f / 3.0f ? 2 : 1); }
+
+int basis_size(PhotometricBasis basis) {
+  switch (basis) {
+    case PhotometricBasis::kNone: return 0;
+    case PhotometricBasis::kGainOffset: return 2;
+    case PhotometricBasis::kGradient: return 6;
+    case PhotometricBasis::kRegions: return 6;
+  }
+  throw std::invalid_argument("unknown photometric basis");
+}
+
+// The basis images at pixel i.
+void basis_at(PhotometricBasis basis, const SfiPhotometry& p, std::span<const float> x_ref, std::size_t i,
+              std::array<double, kMaxBasis>& b) {
+  const double x = x_ref[i], u = p.u[i], v = p.v[i];
+  switch (basis) {
+    case PhotometricBasis::kNone: return;
+    case PhotometricBasis::kGainOffset: b[0] = 1.0, b[1] = x; return;
+    case PhotometricBasis::kGradient: b = {1.0, u, v, x, u * x, v * x}; return;
+    case PhotometricBasis::kRegions: {
+      b.fill(0.0);
+      const int band = band_of(p.u[i]);
+      b[2 * band] = 1.0;
+      b[2 * band + 1] = x;
+      return;
+    }
+  }
+}
+
+void check_sizes(const SfiPhotometry& p, std::size_t x_ref, std::size_t other, const char* what) {
+  if (p.u.size() != x_ref || p.v.size() != x_ref || other != x_ref)
+    throw std::invalid_argument(std::string("photometry: ") + what + " sizes disagree with the SFI's (" +
+                                std::to_string(p.u.size()) + " pixels, x_ref " + std::to_string(x_ref) + ", " +
+                                std::to_string(other) + ")");
+}
+
+}  // namespace
+
+PhotometricBasis parse_photometric_basis(std::string_view name) {
+  if (name == "none") return PhotometricBasis::kNone;
+  if (name == "gain") return PhotometricBasis::kGainOffset;
+  if (name == "gradient") return PhotometricBasis::kGradient;
+  if (name == "regions") return PhotometricBasis::kRegions;
+  throw std::invalid_argument("photometric basis must be none, gain, gradient or regions (got '" + std::string(name) +
+                              "')");
+}
+
+std::string_view photometric_basis_name(PhotometricBasis basis) {
+  switch (basis) {
+    case PhotometricBasis::kNone: return "none";
+    case PhotometricBasis::kGainOffset: return "gain";
+    case PhotometricBasis::kGradient: return "gradient";
+    case PhotometricBasis::kRegions: return "regions";
+  }
+  throw std::invalid_argument("unknown photometric basis");
+}
+
+void PhotometricOptions::Check() const {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("photometric option " + what); };
+  if (augment_states < 0 || augment_states > 5000) fail("augment_states must be in 0..5000");
+  if (augment_states > 0 && augment_basis == PhotometricBasis::kNone) fail("augment_basis must not be none");
+  if (!(augment_gain >= 0.0f && augment_gain < 1.0f)) fail("augment_gain must be in [0, 1)");
+  if (!(augment_offset >= 0.0f && augment_offset <= 0.5f)) fail("augment_offset must be in [0, 0.5]");
+  if (!(augment_gradient >= 0.0f && augment_gradient < 1.0f)) fail("augment_gradient must be in [0, 1)");
+  basis_size(normalize);
+}
+
+PhotometricBasis basis_for(PhotometricBasis basis, SfiKind sfi) {
+  if (sfi != SfiKind::kPose && (basis == PhotometricBasis::kGradient || basis == PhotometricBasis::kRegions))
+    return PhotometricBasis::kGainOffset;
+  return basis;
+}
+
+SfiPhotometry SfiPhotometry::build(const SfiLayout& layout, const CandideModel& model) {
+  if (model.vertices.empty()) throw std::invalid_argument("photometry needs a model with vertices");
+  Eigen::Vector3f lo = model.vertices[0], hi = lo;
+  for (const Vec3& p : model.vertices) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3f mid = 0.5f * (lo + hi), half = (0.5f * (hi - lo)).cwiseMax(1e-6f);
+  SfiPhotometry out;
+  const int n = layout.pixel_count();
+  out.u.resize(n);
+  out.v.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const SfiPatch& patch = layout.patches.at(layout.patch_of_pixel[i]);
+    const Eigen::Vector3d bary = patch.bary_from_sfi * Eigen::Vector3d(layout.col[i], layout.row[i], 1.0);
+    const auto& tri = layout.triangles.at(patch.triangle);
+    Eigen::Vector3f point = Eigen::Vector3f::Zero();
+    for (int k = 0; k < 3; ++k) point += static_cast<float>(bary[k]) * model.vertices.at(tri[k]);
+    out.u[i] = (point.x() - mid.x()) / half.x();
+    out.v[i] = (point.y() - mid.y()) / half.y();
+  }
+  return out;
+}
+
+void project_out_brightness(PhotometricBasis basis, const SfiPhotometry& photometry, std::span<const float> x_ref,
+                            std::span<const std::uint8_t> valid, std::span<float> r) {
+  const int k = basis_size(basis);
+  if (k == 0) return;
+  check_sizes(photometry, x_ref.size(), valid.size(), "valid mask");
+  check_sizes(photometry, x_ref.size(), r.size(), "residual");
+  Eigen::Matrix<double, kMaxBasis, kMaxBasis> btb = Eigen::Matrix<double, kMaxBasis, kMaxBasis>::Zero();
+  Eigen::Matrix<double, kMaxBasis, 1> btr = Eigen::Matrix<double, kMaxBasis, 1>::Zero();
+  std::array<double, kMaxBasis> b{};
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!valid[i]) continue;
+    basis_at(basis, photometry, x_ref, i, b);
+    for (int a = 0; a < k; ++a) {
+      btr[a] += b[a] * r[i];
+      for (int c = 0; c <= a; ++c) btb(a, c) += b[a] * b[c];
+    }
+  }
+  const Eigen::MatrixXd gram = btb.topLeftCorner(k, k).selfadjointView<Eigen::Lower>();
+  // A tiny ridge: a band without valid pixels has an all-zero basis image.
+  const double ridge = 1e-9 * std::max(gram.trace() / k, 1e-12);
+  const Eigen::VectorXd beta = (gram + ridge * Eigen::MatrixXd::Identity(k, k)).ldlt().solve(btr.head(k));
+  if (!beta.allFinite()) throw std::runtime_error("photometry: the brightness fit is not finite");
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!valid[i]) continue;
+    basis_at(basis, photometry, x_ref, i, b);
+    double fit = 0.0;
+    for (int a = 0; a < k; ++a) fit += beta[a] * b[a];
+    r[i] = static_cast<float>(r[i] - fit);
+  }
+}
+
+void projected_warp_residual(PhotometricBasis basis, const SfiPhotometry& photometry, const SfiLayout& layout,
+                             const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref,
+                             std::span<float> x, std::span<std::uint8_t> valid, std::span<float> r) {
+  warp_sfi(layout, maps, frame, x, valid);
+  check_sizes(photometry, x_ref.size(), r.size(), "residual");
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = valid[i] ? x[i] - x_ref[i] : 0.0f;
+  project_out_brightness(basis, photometry, x_ref, valid, r);
+}
+
+Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                         std::span<const float> x_ref, int count, unsigned seed) {
+  options.Check();
+  const std::size_t n = x_ref.size();
+  check_sizes(photometry, n, n, "x_ref");
+  std::vector<std::uint8_t> valid(n);
+  for (std::size_t i = 0; i < n; ++i) valid[i] = x_ref[i] != 0.0f;
+  std::mt19937 rng(seed);
+  // Raw engine output, not std distributions: the same rows on every standard library.
+  const auto uniform = [&](float bound) {
+    return bound * (2.0f * static_cast<float>(rng() >> 8) / 16777216.0f - 1.0f);
+  };
+  Eigen::MatrixXf rows = Eigen::MatrixXf::Zero(count, static_cast<Eigen::Index>(n));
+  std::vector<float> r(n);
+  for (int row = 0; row < count; ++row) {
+    std::array<float, 3> gain{}, offset{};  // per band for kRegions; [0] otherwise
+    for (int b = 0; b < 3; ++b) {
+      gain[b] = uniform(options.augment_gain);
+      offset[b] = uniform(options.augment_offset);
+    }
+    const bool gradients = options.augment_basis == PhotometricBasis::kGradient;
+    const float slope_u = gradients ? uniform(options.augment_gradient) : 0.0f;
+    const float slope_v = gradients ? uniform(options.augment_gradient) : 0.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!valid[i]) {
+        r[i] = 0.0f;
+        continue;
+      }
+      const int b = options.augment_basis == PhotometricBasis::kRegions ? band_of(photometry.u[i]) : 0;
+      // L(x) = (1 + g + s_u·u + s_v·v)·x + o, so L(x) − x:
+      const float change = gain[b] + slope_u * photometry.u[i] + slope_v * photometry.v[i];
+      r[i] = change * x_ref[i] + offset[b];
+    }
+    project_out_brightness(options.normalize, photometry, x_ref, valid, r);
+    rows.row(row) = Eigen::Map<const Eigen::RowVectorXf>(r.data(), static_cast<Eigen::Index>(n));
+  }
+  return rows;
+}
+
+BrightnessTraining::BrightnessTraining(const PhotometricOptions& options, SfiKind sfi, const SfiLayout& layout,
+                                       const CandideModel& model)
+    : options_(options), layout_(&layout) {
+  options_.Check();
+  options_.normalize = basis_for(options_.normalize, sfi);
+  options_.augment_basis = basis_for(options_.augment_basis, sfi);
+  if (options_.normalize != PhotometricBasis::kNone || options_.augment_states > 0)
+    photometry_ = SfiPhotometry::build(layout, model);
+}
+
+void BrightnessTraining::residual(const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref,
+                                  std::span<float> x, std::span<float> r) const {
+  if (options_.normalize == PhotometricBasis::kNone) {
+    warp_residual(*layout_, maps, frame, x_ref, x, r);
+    return;
+  }
+  thread_local std::vector<std::uint8_t> valid;
+  valid.resize(x.size());
+  projected_warp_residual(options_.normalize, photometry_, *layout_, maps, frame, x_ref, x, valid, r);
+}
+
+void BrightnessTraining::append_rows(std::span<const float> x_ref, unsigned seed, Eigen::MatrixXf& inputs,
+                                     Eigen::MatrixXd& outputs) const {
+  if (options_.augment_states == 0) return;
+  if (inputs.cols() != static_cast<Eigen::Index>(x_ref.size()) || inputs.rows() != outputs.rows())
+    throw std::invalid_argument("brightness training rows: the training matrices disagree with x_ref");
+  const Eigen::MatrixXf rows = brightness_training_rows(options_, photometry_, x_ref, options_.augment_states, seed);
+  const Eigen::Index m = inputs.rows();
+  inputs.conservativeResize(m + rows.rows(), Eigen::NoChange);
+  inputs.bottomRows(rows.rows()) = rows;
+  outputs.conservativeResize(m + rows.rows(), Eigen::NoChange);
+  outputs.bottomRows(rows.rows()).setZero();
+}
+
+}  // namespace face

@@ -1,0 +1,73 @@
+#pragma once
+// Brightness changes in SFI space (options: track/photometric_options.h).
+// Every SFI pixel shows one point of the neutral standard Candide face; its
+// model x and y over the face's half width and half height (u, v in about
+// [−1, 1]) place the gradients and bands of PhotometricBasis, the same way in
+// the frontal view and the side views of SFI_1.
+
+#include "model/candide_model.h"
+#include "sfi/patch_maps.h"
+#include "sfi/sfi_layout.h"
+#include "sfi/warp.h"
+#include "track/photometric_options.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace face {
+
+// The basis used on `sfi` when `basis` is asked for (photometric_options.h).
+PhotometricBasis basis_for(PhotometricBasis basis, SfiKind sfi);
+
+struct SfiPhotometry {
+  std::vector<float> u, v;  // per SFI pixel, SFI-vector order
+  static SfiPhotometry build(const SfiLayout& layout, const CandideModel& model);
+};
+
+// r ← r − B·β with β the least-squares fit of r by the basis images B over
+// the pixels where valid[i] (B is built from x_ref and `photometry`); r stays
+// 0 at the other pixels. No-op for kNone; a basis image that is all 0 over
+// the valid pixels is skipped (a small ridge keeps the fit defined).
+void project_out_brightness(PhotometricBasis basis, const SfiPhotometry& photometry, std::span<const float> x_ref,
+                            std::span<const std::uint8_t> valid, std::span<float> r);
+
+// The training residual of one perturbed state with `basis` projected out:
+// x = W(maps, frame), r = x − x_ref where valid (else 0), then
+// project_out_brightness. `x` and `valid` are scratch of the SFI's size.
+void projected_warp_residual(PhotometricBasis basis, const SfiPhotometry& photometry, const SfiLayout& layout,
+                             const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref,
+                             std::span<float> x, std::span<std::uint8_t> valid, std::span<float> r);
+
+// `count` zero-target training rows, L(x_ref) − x_ref for random brightness
+// changes L of options.augment_basis within the augment_* ranges, at the
+// pixels where x_ref was sampled (x_ref ≠ 0: the warp leaves the others 0, and
+// a black pixel has no gain to change either); then projected as
+// options.normalize says, like every other training row. Deterministic for the seed.
+Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                         std::span<const float> x_ref, int count, unsigned seed);
+
+// What training does per stage with these options (the hook in
+// track/trained_face.cpp). Safe to call from several threads at once.
+class BrightnessTraining {
+ public:
+  // The options' bases as basis_for(…, sfi) says.
+  BrightnessTraining(const PhotometricOptions& options, SfiKind sfi, const SfiLayout& layout, const CandideModel& model);
+
+  // warp_residual(layout, maps, frame, x_ref, x, r), then options.normalize projected out of r.
+  void residual(const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref, std::span<float> x,
+                std::span<float> r) const;
+  // Appends options.augment_states rows of brightness_training_rows to
+  // `inputs`, with zero rows to `outputs`; nothing when augment_states is 0.
+  void append_rows(std::span<const float> x_ref, unsigned seed, Eigen::MatrixXf& inputs,
+                   Eigen::MatrixXd& outputs) const;
+
+ private:
+  PhotometricOptions options_;
+  const SfiLayout* layout_;
+  SfiPhotometry photometry_;
+};
+
+}  // namespace face

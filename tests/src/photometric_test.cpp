@@ -1,0 +1,208 @@
+// Brightness changes in SFI space (track/photometric.h): the projection takes
+// out exactly the changes its basis spans and nothing else, training rows of
+// brightness changes carry a zero target, and a tracker trained or run with
+// them does not read a change of light as motion.
+#include "backend/cpu_backend.h"
+#include "synth/sequence.h"
+#include "test_data.h"
+#include "test_scoring.h"
+#include "track/photometric.h"
+#include "track/photometric_backend.h"
+#include "track/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <functional>
+#include <random>
+
+namespace face {
+namespace {
+
+struct Sfi {
+  std::shared_ptr<const SfiLayouts> layouts = SfiLayouts::build(testing::candide());
+  const SfiLayout& layout = (*layouts)[SfiKind::kPose];
+  SfiPhotometry photometry = SfiPhotometry::build(layout, testing::candide());
+  std::vector<float> x_ref;
+  std::vector<std::uint8_t> valid;
+
+  Sfi() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> grey(0.1f, 0.9f);
+    const int n = layout.pixel_count();
+    x_ref.resize(n);
+    valid.resize(n);
+    for (int i = 0; i < n; ++i) {
+      valid[i] = i % 17 != 3;  // some pixels not sampled
+      x_ref[i] = valid[i] ? grey(rng) : 0.0f;
+    }
+  }
+  // r = L(x_ref) − x_ref with L(x) = (1 + g(u, v))·x + o(u) at the valid pixels.
+  std::vector<float> change(const std::function<float(float, float)>& gain, const std::function<float(float)>& offset) const {
+    std::vector<float> r(x_ref.size(), 0.0f);
+    for (size_t i = 0; i < r.size(); ++i)
+      if (valid[i]) r[i] = gain(photometry.u[i], photometry.v[i]) * x_ref[i] + offset(photometry.u[i]);
+    return r;
+  }
+  double rms(const std::vector<float>& r) const {
+    double s = 0;
+    for (float e : r) s += double(e) * e;
+    return std::sqrt(s / static_cast<double>(r.size()));
+  }
+};
+
+TEST(Photometry, PixelsCoverTheFaceFromSideToSide) {
+  const Sfi sfi;
+  const auto [lo, hi] = std::minmax_element(sfi.photometry.u.begin(), sfi.photometry.u.end());
+  EXPECT_LT(*lo, -0.8f);
+  EXPECT_GT(*hi, 0.8f);
+  EXPECT_GE(*lo, -1.01f);
+  EXPECT_LE(*hi, 1.01f);
+}
+
+TEST(Photometry, EachBasisRemovesExactlyTheChangesItSpans) {
+  const Sfi sfi;
+  const auto gain_offset = sfi.change([](float, float) { return 0.25f; }, [](float) { return -0.07f; });
+  const auto gradient = sfi.change([](float u, float v) { return 0.1f + 0.3f * u - 0.2f * v; }, [](float u) { return 0.05f * u; });
+  const auto bands = sfi.change([](float u, float) { return u < -1.0f / 3.0f ? -0.3f : (u > 1.0f / 3.0f ? 0.2f : 0.05f); },
+                                [](float) { return 0.0f; });
+  const auto projected = [&](PhotometricBasis basis, std::vector<float> r) {
+    project_out_brightness(basis, sfi.photometry, sfi.x_ref, sfi.valid, r);
+    return sfi.rms(r);
+  };
+  const double before = sfi.rms(gradient);
+  ASSERT_GT(before, 0.05);
+  EXPECT_LT(projected(PhotometricBasis::kGainOffset, gain_offset), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kGradient, gain_offset), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kRegions, gain_offset), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kGradient, gradient), 1e-5);
+  EXPECT_GT(projected(PhotometricBasis::kGainOffset, gradient), 0.2 * before) << "a gradient is not a gain";
+  EXPECT_LT(projected(PhotometricBasis::kRegions, bands), 1e-5);
+  EXPECT_EQ(projected(PhotometricBasis::kNone, gradient), before);
+}
+
+TEST(Photometry, ProjectionKeepsWhatTheBasisCannotExplainAndIsIdempotent) {
+  const Sfi sfi;
+  std::mt19937 rng(9);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  std::vector<float> motion(sfi.x_ref.size(), 0.0f);
+  for (size_t i = 0; i < motion.size(); ++i)
+    if (sfi.valid[i]) motion[i] = noise(rng);
+  // A structure-like residual plus a brightness change: the change goes, the rest stays.
+  std::vector<float> r = sfi.change([](float u, float) { return 0.2f + 0.1f * u; }, [](float) { return 0.03f; });
+  for (size_t i = 0; i < r.size(); ++i) r[i] += motion[i];
+  project_out_brightness(PhotometricBasis::kGradient, sfi.photometry, sfi.x_ref, sfi.valid, r);
+  std::vector<float> twice = r;
+  project_out_brightness(PhotometricBasis::kGradient, sfi.photometry, sfi.x_ref, sfi.valid, twice);
+  double diff = 0, kept = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    diff = std::max(diff, double(std::abs(twice[i] - r[i])));
+    kept += double(r[i] - motion[i]) * (r[i] - motion[i]);
+    if (!sfi.valid[i]) {
+      EXPECT_EQ(r[i], 0.0f);
+    }
+  }
+  EXPECT_LT(diff, 1e-6);
+  // Six directions of thousands: the noise loses almost nothing.
+  EXPECT_LT(std::sqrt(kept / static_cast<double>(r.size())), 0.1 * sfi.rms(motion));
+}
+
+TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
+  const Sfi sfi;
+  PhotometricOptions options;
+  options.augment_states = 40;
+  options.augment_basis = PhotometricBasis::kGainOffset;
+  const BrightnessTraining training(options, SfiKind::kPose, sfi.layout, testing::candide());
+  Eigen::MatrixXf inputs = Eigen::MatrixXf::Ones(3, sfi.layout.pixel_count());
+  Eigen::MatrixXd outputs = Eigen::MatrixXd::Ones(3, 6);
+  training.append_rows(sfi.x_ref, 1, inputs, outputs);
+  ASSERT_EQ(inputs.rows(), 43);
+  ASSERT_EQ(outputs.rows(), 43);
+  EXPECT_EQ(inputs.topRows(3).minCoeff(), 1.0f) << "the rows already there are kept";
+  EXPECT_EQ(outputs.bottomRows(40).cwiseAbs().maxCoeff(), 0.0);
+  double largest = 0;
+  for (int row = 3; row < 43; ++row) {
+    std::vector<float> r(inputs.cols());
+    for (Eigen::Index i = 0; i < inputs.cols(); ++i) r[i] = inputs(row, i);
+    largest = std::max(largest, sfi.rms(r));
+    project_out_brightness(PhotometricBasis::kGainOffset, sfi.photometry, sfi.x_ref, sfi.valid, r);
+    EXPECT_LT(sfi.rms(r), 1e-5) << "row " << row << " is a gain and offset";
+  }
+  EXPECT_GT(largest, 0.05) << "and not a zero row";
+  PhotometricOptions bad = options;
+  bad.augment_basis = PhotometricBasis::kNone;
+  EXPECT_THROW(bad.Check(), std::invalid_argument);
+  EXPECT_THROW(parse_photometric_basis("sunlight"), std::invalid_argument);
+  EXPECT_EQ(parse_photometric_basis(photometric_basis_name(PhotometricBasis::kRegions)), PhotometricBasis::kRegions);
+}
+
+// A frame of the synthetic face at b0 with its grey levels scaled: the face has not moved.
+struct BrighterFrame {
+  synth::SyntheticSequence sequence;
+  cv::Mat first, brighter;
+  explicit BrighterFrame(float gain) : sequence(testing::candide(), options()) {
+    cv::cvtColor(sequence.frame(0).bgr, first, cv::COLOR_BGR2GRAY);
+    first.convertTo(brighter, CV_8U, gain, -8.0);
+  }
+  static synth::SynthOptions options() {
+    synth::SynthOptions o;
+    o.out_dir = "unused";
+    o.trajectory.frames = 1;
+    o.trajectory.seed = 12;
+    return o;
+  }
+};
+
+double motion_read(const BrighterFrame& f, const TrackerOptions& options, std::unique_ptr<TrackingBackend> backend) {
+  const FaceGeometry geometry(testing::candide(), {});
+  const State b0 = f.sequence.state(0);
+  const auto layouts = SfiLayouts::build(testing::candide());
+  Tracker tracker(geometry, f.sequence.scene().camera(), b0, f.first, options, layouts, std::move(backend));
+  return testing::vertex_error(geometry, f.sequence.scene().camera(), tracker.track(f.brighter).state, b0);
+}
+
+TEST(PhotometricTracking, ABrighterStillFaceIsNotReadAsMotion) {
+  const BrighterFrame frame(1.25f);
+  TrackerOptions plain;
+  plain.variant = 1;
+  const double without = motion_read(frame, plain, nullptr);
+  TrackerOptions augmented = plain;
+  augmented.photometric.augment_states = 150;
+  const double trained = motion_read(frame, augmented, nullptr);
+  TrackerOptions normalized = plain;
+  normalized.photometric.normalize = PhotometricBasis::kGainOffset;
+  const auto layouts = SfiLayouts::build(testing::candide());
+  const double projected = motion_read(
+      frame, normalized,
+      std::make_unique<PhotometricCpuBackend>(layouts, testing::candide(),
+                                              PhotometricBackendOptions{PhotometricBasis::kGainOffset, PhotometricBasis::kGainOffset}));
+  std::printf("a 25%% brighter still face read as motion: plain %.4f, trained %.4f, projected %.4f face widths\n",
+              without, trained, projected);
+  EXPECT_GT(without, 0.01) << "the plain residual reads light as motion (else this test shows nothing)";
+  EXPECT_LT(trained, without / 3);
+  EXPECT_LT(projected, 0.002);
+}
+
+TEST(PhotometricTracking, PrototypeBackendWithoutABasisIsTheScalarCpuBackend) {
+  const BrighterFrame frame(1.1f);
+  TrackerOptions options;
+  const auto layouts = SfiLayouts::build(testing::candide());
+  CpuBackendOptions scalar;
+  scalar.simd = CpuSimd::kOff;
+  scalar.threads = 1;
+  const FaceGeometry geometry(testing::candide(), {});
+  const Camera& camera = frame.sequence.scene().camera();
+  Tracker reference(geometry, camera, frame.sequence.state(0), frame.first, options, layouts,
+                    std::make_unique<CpuBackend>(layouts, scalar));
+  Tracker prototype(geometry, camera, frame.sequence.state(0), frame.first, options, layouts,
+                    std::make_unique<PhotometricCpuBackend>(layouts, testing::candide(), PhotometricBackendOptions{}));
+  for (int f = 0; f < 3; ++f) {
+    const TrackedFrame a = reference.track(frame.brighter), b = prototype.track(frame.brighter);
+    EXPECT_LT((a.state - b.state).cwiseAbs().maxCoeff(), 1e-4f) << "frame " << f;
+    EXPECT_NEAR(a.normalized_residual, b.normalized_residual, 1e-5f);
+  }
+}
+
+}  // namespace
+}  // namespace face
