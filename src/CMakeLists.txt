@@ -21,6 +21,7 @@ add_library(facetrack STATIC
   sfi/warp.cpp
   sfi/warp_avx2.cpp
   track/init_fit.cpp
+  track/landmark_sequence_fit.cpp
   track/loss_check.cpp
   track/multi_tracker.cpp
   track/photometric.cpp

@@ -74,4 +74,38 @@ std::optional<AutoInit> AutoInitializer::initialize(const cv::Mat& frame, const 
   return out;
 }
 
+std::optional<AutoInit> AutoInitializer::initialize_sequence(std::span<const cv::Mat> frames,
+                                                             const LandmarkSequenceFitOptions& options) {
+  frames_used_ = 0;
+  if (frames.empty()) throw std::invalid_argument("initialize_sequence needs at least one frame");
+  std::optional<AutoInit> first = initialize(frames[0]);
+  if (!first) return first;
+  frames_used_ = 1;
+  if (frames.size() == 1 || !first->detection.landmarks68) return first;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::optional<std::vector<Eigen::Vector2f>>> landmarks(frames.size());
+  landmarks[0] = first->detection.landmarks68;
+  for (size_t k = 1; k < frames.size(); ++k) {
+    // Each frame's landmarks must fit on their own (a wrong face, a bad frame).
+    const std::optional<AutoInit> found = initialize(frames[k]);
+    if (found && found->detection.landmarks68) landmarks[k] = found->detection.landmarks68;
+  }
+  first->detect_ms += milliseconds_since(start);
+  why_not_.clear();
+  const auto fit_start = std::chrono::steady_clock::now();
+  try {
+    const LandmarkSequenceFit fit =
+        fit_landmark_sequence(landmarks, *model_, Camera::default_for(frames[0].cols, frames[0].rows), frames[0].size(),
+                              options);
+    first->face = fit.face;
+    frames_used_ = fit.frames_used;
+  } catch (const std::invalid_argument& e) {
+    why_not_ = std::string(detector_->name()) + "'s landmarks over " + std::to_string(frames.size()) +
+               " frames cannot be fitted together: " + e.what();
+    return std::nullopt;
+  }
+  first->fit_ms += milliseconds_since(fit_start);
+  return first;
+}
+
 }  // namespace face

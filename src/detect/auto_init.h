@@ -10,11 +10,13 @@
 #include "io/init_json.h"
 #include "model/candide_model.h"
 #include "track/init_fit.h"
+#include "track/landmark_sequence_fit.h"
 
 #include <opencv2/core.hpp>
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -52,6 +54,16 @@ class AutoInitializer {
   // pose and 2-D points are ignored.
   std::optional<AutoInit> initialize(const cv::Mat& frame, const InitSpec& known = {});
 
+  // The face in frames[0], with the shape fitted to the landmarks of all of
+  // `frames` (the first frames of one video; track/landmark_sequence_fit.h).
+  // Frames where the detector finds no face, or landmarks that fit badly
+  // alone, are left out. Without landmarks (Haar) or with one frame it is
+  // initialize(frames[0]). The camera is the contract's default for the frame.
+  std::optional<AutoInit> initialize_sequence(std::span<const cv::Mat> frames,
+                                              const LandmarkSequenceFitOptions& options = {});
+  // Frames of the last initialize_sequence that were used.
+  int frames_used() const { return frames_used_; }
+
   const FaceDetector& detector() const { return *detector_; }
   // Why kAuto did not get dlib (empty when it did, or another kind was asked for).
   const std::string& note() const { return note_; }
@@ -63,6 +75,7 @@ class AutoInitializer {
   std::unique_ptr<FaceDetector> detector_;
   std::string note_, why_not_;
   float max_fit_rms_;
+  int frames_used_ = 0;
 };
 
 }  // namespace face

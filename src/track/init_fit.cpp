@@ -2,6 +2,7 @@
 
 #include "model/face_geometry.h"
 #include "track/landmark_map.h"
+#include "track/levenberg_marquardt.h"
 #include "track/state_limits.h"
 
 #include <Eigen/Dense>
@@ -66,40 +67,20 @@ struct FitProblem {
   }
 };
 
-Eigen::VectorXd levenberg_marquardt(const FitProblem& problem, Eigen::VectorXd theta) {
-  double lambda = 1e-3;
-  Eigen::VectorXd r = problem.residuals(theta);
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    Eigen::MatrixXd jacobian(r.size(), theta.size());
-    for (int j = 0; j < theta.size(); ++j) {
+Eigen::VectorXd solve(const FitProblem& problem, const Eigen::VectorXd& theta) {
+  const auto residuals = [&](const Eigen::VectorXd& t) { return problem.residuals(t); };
+  const auto jacobian = [&](const Eigen::VectorXd& t0, const Eigen::VectorXd& r) {
+    Eigen::MatrixXd j(r.size(), t0.size());
+    for (int c = 0; c < t0.size(); ++c) {
       // Steps sized per unknown: degrees, model units, unit multipliers.
-      const double step = j < 3 ? 1e-3 : 1e-5;
-      Eigen::VectorXd t = theta;
-      t[j] += step;
-      jacobian.col(j) = (problem.residuals(t) - r) / step;
+      const double step = c < 3 ? 1e-3 : 1e-5;
+      Eigen::VectorXd t = t0;
+      t[c] += step;
+      j.col(c) = (problem.residuals(t) - r) / step;
     }
-    const Eigen::MatrixXd jtj = jacobian.transpose() * jacobian;
-    const Eigen::VectorXd jtr = jacobian.transpose() * r;
-    bool improved = false;
-    while (lambda < 1e8) {
-      Eigen::MatrixXd damped = jtj;
-      damped.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-9);
-      const Eigen::VectorXd next = theta - damped.ldlt().solve(jtr);
-      const Eigen::VectorXd r_next = problem.residuals(next);
-      if (r_next.allFinite() && r_next.squaredNorm() < r.squaredNorm()) {
-        const double gain = r.squaredNorm() - r_next.squaredNorm();
-        theta = next;
-        r = r_next;
-        lambda = std::max(lambda / 3.0, 1e-9);
-        improved = true;
-        if (gain < 1e-14) return theta;
-        break;
-      }
-      lambda *= 4.0;
-    }
-    if (!improved) break;
-  }
-  return theta;
+    return j;
+  };
+  return levenberg_marquardt(residuals, jacobian, theta, 100, 1e-14);
 }
 
 }  // namespace
@@ -159,8 +140,8 @@ InitialFace resolve_init(const InitSpec& spec, const CandideModel& model, cv::Si
     // Pose is fitted first on its own: shape and animation only refine it.
     FitProblem pose_only = problem;
     pose_only.fit_shape = pose_only.fit_animation = false;
-    theta.head<kPoseSize>() = levenberg_marquardt(pose_only, theta.head<kPoseSize>());
-    theta = levenberg_marquardt(problem, theta);
+    theta.head<kPoseSize>() = solve(pose_only, theta.head<kPoseSize>());
+    theta = solve(problem, theta);
     if (!fit_pose) for (int k = 0; k < kPoseSize; ++k) theta[k] = out.state[k];
     problem.unpack(theta, out.shape_units, out.state);
     out.state = clamp_animation(out.state);

@@ -5,6 +5,7 @@
 #include "../src/test_data.h"
 #include "detect/auto_init.h"
 #include "detect/detector_files.h"
+#include "synth/sequence.h"
 #include "synthetic_faces.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
 
 namespace face {
@@ -77,6 +79,37 @@ TEST_F(DlibAutoInit, FitsTheSyntheticFaceAtSeveralPoses) {
       EXPECT_LT(error.max, 0.25) << c.name << ", seed " << seed;
     }
   }
+}
+
+// The first second of a synthetic sequence (small motion, expressions): the
+// start fitted to all 25 frames' landmarks lies within a bound of the truth,
+// and no farther than the start from frame 0 alone.
+TEST_F(DlibAutoInit, SeveralFramesStartWithinABoundOfTheTruth) {
+  synth::SynthOptions o;
+  o.out_dir = "unused";
+  o.trajectory.frames = 25;
+  o.trajectory.seed = 4;
+  o.trajectory.max_yaw_deg = 10.0f;
+  o.trajectory.max_pitch_deg = 5.0f;
+  o.trajectory.max_roll_deg = 5.0f;
+  synth::SyntheticSequence sequence(candide(), o);
+  std::vector<cv::Mat> frames;
+  for (int f = 0; f < 25; ++f) frames.push_back(sequence.frame(f).bgr);
+  std::vector<Eigen::Vector2f> truth;
+  sequence.scene().geometry().vertices_in_image(sequence.state(0), sequence.scene().camera(), truth);
+  AutoInitializer& init = initializer(DetectorKind::kDlib);
+  const auto one = init.initialize_sequence(std::span(frames).first(1));
+  const auto all = init.initialize_sequence(frames);
+  ASSERT_TRUE(one && all) << init.why_not();
+  EXPECT_EQ(init.frames_used(), 25);
+  const auto e1 = mesh_error(mesh_of(one->face), truth), e25 = mesh_error(mesh_of(all->face), truth);
+  std::printf("start from frame 0: rms %.4f; from 25 frames: rms %.4f of the face width (pitch %.1f, %.1f)\n", e1.rms,
+              e25.rms, one->face.state[kRx], all->face.state[kRx]);
+  // Measured: rms 0.03-0.04 on this face (dlib's points sit off Candide's vertices on it).
+  EXPECT_LT(e25.rms, 0.06);
+  EXPECT_LT(e25.rms, 1.1 * e1.rms);
+  EXPECT_LT(std::abs(all->face.state[kRx]), 8.0f);
+  EXPECT_LT(std::abs(all->face.state[kRy]), 5.0f);
 }
 
 TEST(AutoInit, NoFaceInABlankOrNoiseFrameIsAnEmptyResult) {

@@ -13,3 +13,4 @@ cca_add_test(cpu_backend_threads_test SOURCES cpu_backend_threads_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
 cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)
+cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)

@@ -26,6 +26,9 @@ struct Arguments {
   std::vector<std::string> videos, inits, outs, overlays;
   std::string model, backend = "auto", device;
   std::string detector = "auto";  // for --init auto and --relocate
+  int init_frames = 25;           // --init auto fits the landmarks of this many first frames
+  face::LandmarkSequenceFitOptions init_fit;  // and its priors
+  float init_animation_sigma_scale = 1.0f;
   bool relocate = true;           // look for a lost face with the detector
   int max_frames = 0;  // 0 = the whole video
   std::string profile_json;  // --profile FILE.json: device time per shader, stage and frame
@@ -88,6 +91,9 @@ int run(Arguments& args) {
   std::vector<Stream> streams(args.videos.size());
   std::vector<face::InitialFace> inits;
   face::tools::InitialFaces initial_faces(model, args.detector, "cca-track");
+  initial_faces.set_auto_frames(args.init_frames);
+  for (float& sigma : args.init_fit.animation_sigma) sigma *= args.init_animation_sigma_scale;
+  initial_faces.set_auto_fit(args.init_fit);
   for (size_t s = 0; s < streams.size(); ++s) {
     Stream& st = streams[s];
     st.name = args.videos[s];
@@ -192,6 +198,24 @@ int main(int argc, char** argv) {
   app.add_option("--detector", args.detector, "face detector for --init auto: dlib (68 landmarks), haar (box only), "
                                               "or auto (dlib when built in and installed)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "dlib", "haar"}));
+  app.add_option("--init-frames", args.init_frames,
+                 "--init auto fits one shape to the landmarks of this many first frames (1: frame 0 alone)")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--init-landmark-sigma", args.init_fit.landmark_sigma,
+                 "--init auto: a landmark's expected error, in face widths")
+      ->capture_default_str();
+  app.add_option("--init-shape-sigma", args.init_fit.shape_sigma,
+                 "--init auto: the spread of a shape unit's vertex displacement across people, in face widths")
+      ->capture_default_str();
+  app.add_option("--init-pitch-sigma", args.init_fit.pitch_sigma_deg,
+                 "--init auto: a prior on the start's pitch around level, in degrees (0: none)")
+      ->capture_default_str();
+  app.add_option("--init-robust-rounds", args.init_fit.robust_rounds,
+                 "--init auto: refits that weigh down landmarks off their vertex in every frame (0: none)")
+      ->capture_default_str();
+  app.add_option("--init-animation-sigma-scale", args.init_animation_sigma_scale,
+                 "--init auto: scales every animation unit's prior spread around neutral")
+      ->capture_default_str();
   app.add_option("--out", args.outs, "TRACK.csv to write per video (written whole or not at all)")->required();
   app.add_option("--overlay", args.overlays, "also write each video with the mesh drawn on it");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 stabilized face images (paper section 4)")

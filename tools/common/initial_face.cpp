@@ -1,6 +1,7 @@
 #include "common/initial_face.h"
 
 #include "io/init_json.h"
+#include "io/video.h"
 
 #include <iostream>
 #include <stdexcept>
@@ -13,16 +14,34 @@ InitialFaces::InitialFaces(const CandideModel& model, const std::string& detecto
 
 InitialFace InitialFaces::resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name) {
   if (init != "auto") return resolve_init(read_init_json(init), model_, frame0.size());
-  const auto found = detector().initialize(frame0);
+  std::vector<cv::Mat> frames{frame0};
+  if (auto_frames_ > 1) {
+    VideoReader video(video_name);
+    cv::Mat frame;
+    video.read(frame);  // frame 0: the caller's
+    while (static_cast<int>(frames.size()) < auto_frames_ && video.read(frame)) frames.push_back(frame.clone());
+  }
+  const auto found = detector().initialize_sequence(frames, auto_fit_);
   if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
   std::cerr << tool_ << ": face found in frame 0 of " << video_name << " by " << found->detector << " in "
             << static_cast<int>(found->detect_ms + 0.5) << " ms, ";
   if (found->detection.landmarks68)
-    std::cerr << "68 landmarks fitted with rms " << found->face.fit_rms_px << " px\n";
+    std::cerr << "68 landmarks of " << auto_->frames_used() << " of " << frames.size()
+              << " frames fitted, frame 0's with rms " << found->face.fit_rms_px << " px\n";
   else
     std::cerr << "no landmarks, frontal pose placed in its box" << (auto_->note().empty() ? "" : "; " + auto_->note())
               << "\n";
   return found->face;
+}
+
+void InitialFaces::set_auto_frames(int frames) {
+  if (frames < 1 || frames > 1000) throw std::invalid_argument("--init-frames must be in 1..1000");
+  auto_frames_ = frames;
+}
+
+void InitialFaces::set_auto_fit(const LandmarkSequenceFitOptions& options) {
+  options.Check();
+  auto_fit_ = options;
 }
 
 AutoInitializer& InitialFaces::detector() {

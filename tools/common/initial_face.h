@@ -23,7 +23,15 @@ class InitialFaces {
   InitialFaces(const CandideModel& model, const std::string& detector, std::string tool);
 
   // Throws std::runtime_error with one line when there is no face in `frame0`.
+  // With auto and auto_frames() > 1, `video_name` is opened again to read its
+  // first frames, whose landmarks fit the shape together (AutoInitializer::initialize_sequence).
   InitialFace resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name);
+
+  // How many of a video's first frames --init auto fits (1: frame 0 alone).
+  void set_auto_frames(int frames);
+  int auto_frames() const { return auto_frames_; }
+  // The priors of that fit (checked here).
+  void set_auto_fit(const LandmarkSequenceFitOptions& options);
 
   // The state at which `grey` shows the face of a person with `known`'s camera
   // and shape units, or nothing when no face is found there.
@@ -38,6 +46,8 @@ class InitialFaces {
 
   std::unique_ptr<AutoInitializer> auto_;
   int relocations_ = 0;
+  int auto_frames_ = 1;
+  LandmarkSequenceFitOptions auto_fit_;
 };
 
 }  // namespace face::tools
