@@ -1,70 +1,242 @@
 #!/usr/bin/python3
-"""Tracks cca-synth sequences with every variant, alpha = 0.99 and alpha = 1,
-and with/without invariance training, and writes the table and plot in docs/.
+"""Tracks cca-synth sequences and writes tables (and, with matplotlib, a plot) in docs/.
 
-Usage: scripts/eval_synthetic.py [--build build] [--seeds 1 2 3] [--frames 300]
-       [--out out/eval] [--docs docs]
-The sequences: 300 frames, H.264, ±20° yaw, moderate animation (cca-synth's
-defaults), one per seed.
+Usage: scripts/eval_synthetic.py [--suite variants|light|auto|focal] [--build build]
+       [--seeds 1 2 3] [--frames 300] [--out out/eval] [--docs docs]
+       [--photo PHOTO.png --photo-init INIT.json|auto] [--size 640x480 --face-px 160]
+
+Suites:
+  variants  every variant, alpha = 0.99 and 1, with/without invariance training
+            (cca-synth's defaults: ±20° yaw, moderate animation); the original table.
+  light     constant light and the hard lighting sequences (gain swings, a moving
+            side light, flicker, a cast shadow, noise, a 10-frame occluder), each
+            tracked plainly and with the photometric options (cca-track --photometric-*).
+  auto      --init auto (one frame and several) against the exact init.json, at
+            small motion and at ±35° yaw: frame-0 error and whole-track error.
+  focal     --init auto assuming the default focal (the frame width) on sequences
+            rendered with other focal lengths.
+Figures per configuration: mean / p95 / max vertex error over the face width,
+frames beyond 10% (outside the occluded ones), head rotation error (mean angle
+of R_track·R_truthᵀ), animation-unit RMSE (all 9 units, all frames) and frames
+the tracker marked success = 0.
 """
-import argparse, json, os, subprocess, sys
+import argparse, csv, math, os, subprocess, sys
 
-def run(cmd):
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+SMALL = ["--max-yaw", "10", "--max-pitch", "5", "--max-roll", "5", "--max-shift", "0.1", "--depth-change", "0.08"]
+YAW35 = ["--max-yaw", "35"]
+LIGHT_HARD = ["--gain-swing", "0.3", "--gain-swing-period", "8", "--side-light", "0.4", "--side-light-period", "10",
+              "--noise", "4", "--occlusion", "--occlusion-start", "0.5", "--occlusion-end", "0.5333"]
+LIGHT_SEQUENCES = [
+    ("constant light", []),
+    ("gain ±30% / 8 s", ["--gain-swing", "0.3", "--gain-swing-period", "8"]),
+    ("side light ±40%, 5 s sweep", ["--side-light", "0.4", "--side-light-period", "10"]),
+    ("flicker ±10%", ["--flicker", "0.1"]),
+    ("shadow 40%", ["--shadow", "0.4", "--shadow-fade", "2"]),
+    ("gain + side light + noise 4 + occluder", LIGHT_HARD),
+]
+PHOTOMETRIC = [
+    ("plain", []),
+    ("train gain", ["--photometric-train", "200", "--photometric-augment", "gain"]),
+    ("train gradient", ["--photometric-train", "200", "--photometric-augment", "gradient"]),
+    ("train gradient + stats gradient", ["--photometric-train", "200", "--photometric-stats", "gradient"]),
+    ("normalize gain", ["--photometric-normalize", "gain", "--photometric-stats", "gain"]),
+    ("normalize gradient", ["--photometric-normalize", "gradient", "--photometric-stats", "gradient"]),
+    ("normalize regions", ["--photometric-normalize", "regions", "--photometric-stats", "regions"]),
+]
+UNITS = ["upper_lip_raiser", "jaw_drop", "mouth_stretch", "lip_corner_depressor", "brow_lowerer",
+         "outer_brow_raiser", "eyes_closed", "yaw_left_eyeball", "yaw_right_eyeball"]
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default="build")
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
-    ap.add_argument("--frames", type=int, default=300)
-    ap.add_argument("--out", default="out/eval")
-    ap.add_argument("--docs", default="docs")
-    a = ap.parse_args()
-    tools = os.path.join(a.build, "tools")
-    synth, track, ev = (os.path.join(tools, t, t) for t in ("cca-synth", "cca-track", "cca-eval"))
+
+def run(cmd, log=None):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode not in (0,):
+        sys.exit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stdout[-2000:]}")
+    if log:
+        with open(log, "w") as f:
+            f.write(r.stdout)
+    return r.stdout
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def rotation(rx, ry, rz):
+    def rot(axis, deg):
+        c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+        return {"x": [[1, 0, 0], [0, c, -s], [0, s, c]], "y": [[c, 0, s], [0, 1, 0], [-s, 0, c]],
+                "z": [[c, -s, 0], [s, c, 0], [0, 0, 1]]}[axis]
+    mul = lambda a, b: [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+    return mul(mul(rot("x", rx), rot("y", ry)), rot("z", rz))
+
+
+def rotation_error_deg(a, b):
+    ra = rotation(*(float(a[k]) for k in ("pose_Rx", "pose_Ry", "pose_Rz")))
+    rb = rotation(*(float(b[k]) for k in ("pose_Rx", "pose_Ry", "pose_Rz")))
+    trace = sum(ra[i][k] * rb[i][k] for i in range(3) for k in range(3))  # trace(Ra·Rbᵀ)
+    return math.degrees(math.acos(max(-1.0, min(1.0, (trace - 1) / 2))))
+
+
+def vertex_error(a, b, n=113):
+    xs = [float(b[f"x_{v}"]) for v in range(n)]
+    width = max(xs) - min(xs)
+    return sum(math.hypot(float(a[f"x_{v}"]) - float(b[f"x_{v}"]), float(a[f"y_{v}"]) - float(b[f"y_{v}"]))
+               for v in range(n)) / n / width
+
+
+def score(track_csv, truth_csv):
+    track = {int(r["frame"]): r for r in read_csv(track_csv)}
+    truth = read_csv(truth_csv)
+    errors, rot, au_sq, au_n, beyond, failures = [], [], 0.0, 0, 0, 0
+    for t in truth:
+        r = track.get(int(t["frame"]))
+        if r is None:
+            continue
+        e = vertex_error(r, t)
+        errors.append(e)
+        beyond += e > 0.10 and t.get("occluded", "0") == "0"
+        failures += r["success"] == "0"
+        rot.append(rotation_error_deg(r, t))
+        for u in UNITS:
+            au_sq += (float(r[u]) - float(t[u])) ** 2
+            au_n += 1
+    s = sorted(errors)
+    f0 = track[0], truth[0]
+    return {"mean": sum(errors) / len(errors), "p95": s[min(len(s) - 1, int(0.95 * len(s)))], "max": s[-1],
+            "beyond": beyond, "rot": sum(rot) / len(rot), "au_rmse": math.sqrt(au_sq / au_n), "failures": failures,
+            "f0_error": vertex_error(*f0), "f0_rot": rotation_error_deg(*f0),
+            "f0_pitch": float(f0[0]["pose_Rx"]) - float(f0[1]["pose_Rx"]),
+            "f0_tz": float(f0[0]["pose_Tz"]) / float(f0[1]["pose_Tz"]) - 1, "curve": errors}
+
+
+def average(ms):
+    out = {k: sum(m[k] for m in ms) / len(ms) for k in ("mean", "p95", "rot", "au_rmse", "f0_error", "f0_rot",
+                                                          "f0_pitch", "f0_tz")}
+    out["max"] = max(m["max"] for m in ms)
+    out["beyond"] = sum(m["beyond"] for m in ms)
+    out["failures"] = sum(m["failures"] for m in ms)
+    return out
+
+
+class Runner:
+    def __init__(self, a):
+        tools = os.path.join(a.build, "tools")
+        self.synth, self.track = (os.path.join(tools, t, t) for t in ("cca-synth", "cca-track"))
+        self.a = a
+        self.texture = []
+        if a.photo:
+            self.texture = ["--texture-photo", a.photo, "--texture-init", a.photo_init]
+        w, h = a.size.split("x")
+        self.frame = ["--width", w, "--height", h, "--face-px", str(a.face_px)]
+
+    def sequence(self, name, seed, flags):
+        seq = os.path.join(self.a.out, f"{name}-seed{seed}")
+        if not os.path.exists(os.path.join(seq, "truth.csv")):
+            run([self.synth, "--out", seq, "--frames", str(self.a.frames), "--seed", str(seed)] + self.frame +
+                self.texture + flags)
+        return seq
+
+    def tracked(self, seq, name, init, flags):
+        out = os.path.join(seq, name + ".csv")
+        run([self.track, os.path.join(seq, "video.mp4"), "--init", init, "--out", out] + flags, log=out + ".log")
+        return score(out, os.path.join(seq, "truth.csv"))
+
+
+def slug(text):
+    return "".join(c if c.isalnum() else "_" for c in text).strip("_")
+
+
+def table(rows, first, columns):
+    head = "| " + first + " | " + " | ".join(c for c, _ in columns) + " |"
+    lines = [head, "|" + " --- |" * (len(columns) + 1)]
+    for name, m in rows:
+        lines.append("| " + name + " | " + " | ".join(fmt.format(m[k]) for _, (k, fmt) in columns) + " |")
+    return "\n".join(lines)
+
+
+TRACK_COLUMNS = [("mean", ("mean", "{:.4f}")), ("p95", ("p95", "{:.4f}")), ("max", ("max", "{:.4f}")),
+                 ("frames > 10% (not occluded)", ("beyond", "{:d}")), ("rotation error (deg)", ("rot", "{:.2f}")),
+                 ("AU RMSE", ("au_rmse", "{:.3f}")), ("success = 0", ("failures", "{:d}"))]
+
+
+def suite_light(r, a):
+    rows = []
+    for seq_name, seq_flags in LIGHT_SEQUENCES:
+        if a.sequences and not any(w in seq_name for w in a.sequences):
+            continue
+        for conf, flags in PHOTOMETRIC:
+            if a.configs and conf not in a.configs:
+                continue
+            ms = []
+            for seed in a.seeds:
+                seq = r.sequence(slug(seq_name), seed, seq_flags + (YAW35 if a.yaw35 else []))
+                ms.append(r.tracked(seq, slug(conf), os.path.join(seq, "init.json"), flags))
+            rows.append((f"{seq_name} · {conf}", average(ms)))
+            print(rows[-1][0], f"{rows[-1][1]['mean']:.4f}", file=sys.stderr)
+    return table(rows, "sequence · configuration", TRACK_COLUMNS)
+
+
+def suite_auto(r, a):
+    rows = []
+    starts = [("exact init.json", None, []), ("auto, frame 0", "auto", ["--init-frames", "1"]),
+              ("auto, 25 frames", "auto", ["--init-frames", "25", "--init-pitch-sigma", "0"]),
+              ("auto, 25 frames, pitch prior 4°", "auto", ["--init-frames", "25", "--init-pitch-sigma", "4"])]
+    if not a.starts:
+        starts = starts[:3]  # the pitch prior only when asked for (--starts)
+    if a.starts:
+        starts = [s for s in starts if s[0] in a.starts]
+    for seq_name, seq_flags in (("small motion", SMALL), ("±35° yaw", YAW35)):
+        for start, init, flags in starts:
+            ms = []
+            for seed in a.seeds:
+                seq = r.sequence(slug(seq_name), seed, seq_flags)
+                ms.append(r.tracked(seq, slug(start), init or os.path.join(seq, "init.json"), flags))
+            rows.append((f"{seq_name} · {start}", average(ms)))
+            print(rows[-1][0], f"{rows[-1][1]['mean']:.4f}", file=sys.stderr)
+    return table(rows, "sequence · start", [("frame-0 error", ("f0_error", "{:.4f}")),
+                                             ("frame-0 rotation (deg)", ("f0_rot", "{:.2f}")),
+                                             ("frame-0 pitch (deg)", ("f0_pitch", "{:+.2f}")),
+                                             ("frame-0 depth", ("f0_tz", "{:+.3f}"))] + TRACK_COLUMNS)
+
+
+def suite_focal(r, a):
+    rows = []
+    w = int(a.size.split("x")[0])
+    for ratio in (0.6, 1.0, 1.5, 2.5):
+        ms = []
+        for seed in a.seeds:
+            seq = r.sequence(f"focal{ratio}", seed, SMALL + ["--focal-px", str(ratio * w)])
+            ms.append(r.tracked(seq, "auto", "auto", []))
+        rows.append((f"true focal {ratio} × width, assumed 1 × width", average(ms)))
+        print(rows[-1][0], f"{rows[-1][1]['mean']:.4f}", file=sys.stderr)
+    return table(rows, "sequence", [("frame-0 error", ("f0_error", "{:.4f}")),
+                                    ("frame-0 rotation (deg)", ("f0_rot", "{:.2f}")),
+                                    ("frame-0 depth", ("f0_tz", "{:+.3f}"))] + TRACK_COLUMNS)
+
+
+def suite_variants(r, a):
     paper = ["--no-train-invariance"]
     configs = [("variant 1", ["--variant", "1"] + paper), ("variant 2", ["--variant", "2"] + paper),
                ("variant 3", ["--variant", "3"] + paper), ("variant 3, alpha = 1", ["--variant", "3", "--alpha", "1"] + paper),
                ("variant 2 + invariance", ["--variant", "2"]),
                ("variant 3 + invariance (default)", ["--variant", "3"]),
                ("variant 3 + invariance, alpha = 1", ["--variant", "3", "--alpha", "1"])]
-    results = {name: [] for name, _ in configs}
-    curves = {}
-    os.makedirs(a.out, exist_ok=True)
-    for seed in a.seeds:
-        seq = os.path.join(a.out, f"seed{seed}")
-        run([synth, "--out", seq, "--frames", str(a.frames), "--max-yaw", "20", "--seed", str(seed)])
-        for name, flags in configs:
-            csv = os.path.join(seq, name.replace(" ", "_").replace(",", "").replace("=", "") + ".csv")
-            run([track, os.path.join(seq, "video.mp4"), "--init", os.path.join(seq, "init.json"), "--out", csv] + flags)
-            m = json.loads(subprocess.run([ev, csv, os.path.join(seq, "truth.csv"), "--json", "--per-frame"],
-                                          check=True, capture_output=True, text=True).stdout)
-            results[name].append(m)
-            curves.setdefault(name, []).append(m["per_frame_error"])
-            print(f"seed {seed} {name}: mean {m['mean_vertex_error']:.4f} lost {m['lost_frames']}", file=sys.stderr)
-
-    lines = ["| configuration | mean vertex error / face width | p95 | max | lost frames | rx ry rz error (deg) | mean AU error |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
-    for name, _ in configs:
-        ms = results[name]
-        mean = lambda k: sum(m[k] for m in ms) / len(ms)
-        rot = [sum(m["rotation_error_deg"][i] for m in ms) / len(ms) for i in range(3)]
-        au = sum(sum(m["animation_error"].values()) / len(m["animation_error"]) for m in ms) / len(ms)
-        lines.append(f"| {name} | {mean('mean_vertex_error'):.4f} | {mean('p95_vertex_error'):.4f} | "
-                     f"{max(m['max_vertex_error'] for m in ms):.4f} | {sum(m['lost_frames'] for m in ms)} | "
-                     f"{rot[0]:.2f} {rot[1]:.2f} {rot[2]:.2f} | {au:.3f} |")
-    table = "\n".join(lines)
-    print(table)
-    os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)
-    with open(os.path.join(a.docs, "synthetic-eval-table.md"), "w") as f:
-        f.write(f"Seeds {a.seeds}, {a.frames} frames each; errors averaged over the seeds (max: worst frame).\n\n{table}\n")
+    rows, curves = [], {}
+    for name, flags in configs:
+        ms = []
+        for seed in a.seeds:
+            seq = r.sequence("default", seed, ["--max-yaw", "20"])
+            ms.append(r.tracked(seq, slug(name), os.path.join(seq, "init.json"), flags))
+        curves[name] = ms[0]["curve"]
+        rows.append((name, average(ms)))
+        print(name, f"{rows[-1][1]['mean']:.4f}", file=sys.stderr)
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(9, 4))
-        for name, _ in configs:
-            c = curves[name][0]
+        for name, c in curves.items():
             ax.plot(range(len(c)), c, label=name, lw=1)
         ax.axhline(0.02, color="k", ls=":", lw=0.8, label="2% target (mean)")
         ax.set_xlabel("frame"); ax.set_ylabel("mean vertex error / face width")
@@ -73,6 +245,37 @@ def main():
         fig.savefig(os.path.join(a.docs, "figures", "synthetic-eval.png"), dpi=110)
     except ImportError:
         print("matplotlib missing: no plot", file=sys.stderr)
+    return table(rows, "configuration", TRACK_COLUMNS)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--suite", default="variants", choices=["variants", "light", "auto", "focal"])
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    ap.add_argument("--frames", type=int, default=300)
+    ap.add_argument("--out", default="out/eval")
+    ap.add_argument("--docs", default="docs")
+    ap.add_argument("--photo", help="texture photo for every sequence (default: the procedural face)")
+    ap.add_argument("--photo-init", default="auto", help="INIT.json placing the mesh on the photo, or auto (dlib)")
+    ap.add_argument("--size", default="360x288", help="frame size WxH")
+    ap.add_argument("--face-px", type=float, default=120.0)
+    ap.add_argument("--sequences", nargs="*", help="light suite: only sequences whose name contains one of these")
+    ap.add_argument("--configs", nargs="*", help="light suite: only these configurations (names as in the table)")
+    ap.add_argument("--starts", nargs="*", help="auto suite: only these starts (names as in the table)")
+    ap.add_argument("--yaw35", action="store_true", help="light suite: ±35° yaw instead of cca-synth's ±20°")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)
+    r = Runner(a)
+    text = globals()["suite_" + a.suite](r, a)
+    print(text)
+    what = f"{a.size}, face {a.face_px:g} px, " + (f"texture {os.path.basename(a.photo)}" if a.photo else "procedural face")
+    name = "synthetic-eval-table.md" if a.suite == "variants" else f"synthetic-{a.suite}-table.md"
+    with open(os.path.join(a.docs, name), "a" if a.suite != "variants" else "w") as f:
+        f.write(f"Seeds {a.seeds}, {a.frames} frames each, {what}; means over the seeds (max: worst frame; "
+                f"counts: summed).\n\n{text}\n\n")
+
 
 if __name__ == "__main__":
     main()
