@@ -17,3 +17,5 @@ target_include_directories(cpu_backend_threads_test PRIVATE ${PROJECT_SOURCE_DIR
 cca_add_test(whole_frame_test SOURCES whole_frame_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
+cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)
+cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)

@@ -15,6 +15,7 @@
 #include "synth/overlay.h"
 #include "track/init_fit.h"
 #include "track/multi_tracker.h"
+#include "track/photometric_backend.h"
 
 #include <iostream>
 #include <memory>
@@ -27,11 +28,29 @@ struct Arguments {
   std::vector<std::string> videos, inits, outs, overlays;
   std::string model, backend = "auto", device;
   std::string detector = "auto";  // for --init auto and --relocate
+  int init_frames = 25;           // --init auto fits the landmarks of this many first frames
+  face::LandmarkSequenceFitOptions init_fit;  // and its priors
+  float init_animation_sigma_scale = 1.0f;
   bool relocate = true;           // look for a lost face with the detector
   int max_frames = 0;  // 0 = the whole video
   std::string profile_json;  // --profile FILE.json: device time per shader, stage and frame
   face::TrackerOptions tracker;
+  std::string photometric_augment = "gradient", photometric_normalize = "none", photometric_stats = "none";
 };
+
+// The backend, or the CPU photometric prototype when a normalization asks for it.
+std::unique_ptr<face::TrackingBackend> make_backend(const Arguments& args, const face::CandideModel& model,
+                                                    std::shared_ptr<const face::SfiLayouts> layouts,
+                                                    const face::BackendLog& log) {
+  const face::PhotometricBackendOptions photometric{args.tracker.photometric.normalize,
+                                                    face::parse_photometric_basis(args.photometric_stats)};
+  if (photometric.solve == face::PhotometricBasis::kNone && photometric.stats == face::PhotometricBasis::kNone)
+    return face::choose_backend(args.backend, args.device, layouts, log);
+  if (args.backend != "cpu" && args.backend != "auto")
+    throw std::runtime_error("--photometric-normalize and --photometric-stats run on the CPU prototype only (not --backend " +
+                             args.backend + ")");
+  return std::make_unique<face::PhotometricCpuBackend>(std::move(layouts), model, photometric);
+}
 
 // One video being tracked: its reader, outputs and the frames in flight
 // (the one being tracked and the one decoded meanwhile).
@@ -68,13 +87,18 @@ void check_counts(const Arguments& args) {
     throw std::runtime_error("give one --overlay for every video, or none");
 }
 
-int run(const Arguments& args) {
+int run(Arguments& args) {
   check_counts(args);
+  args.tracker.photometric.augment_basis = face::parse_photometric_basis(args.photometric_augment);
+  args.tracker.photometric.normalize = face::parse_photometric_basis(args.photometric_normalize);
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
   std::vector<Stream> streams(args.videos.size());
   std::vector<face::InitialFace> inits;
   face::tools::InitialFaces initial_faces(model, args.detector, "cca-track");
+  initial_faces.set_auto_frames(args.init_frames);
+  for (float& sigma : args.init_fit.animation_sigma) sigma *= args.init_animation_sigma_scale;
+  initial_faces.set_auto_fit(args.init_fit);
   for (size_t s = 0; s < streams.size(); ++s) {
     Stream& st = streams[s];
     st.name = args.videos[s];
@@ -90,7 +114,7 @@ int run(const Arguments& args) {
   }
 
   const face::BackendLog log = [](std::string_view line) { std::cerr << "cca-track: " << line << "\n"; };
-  face::MultiTracker tracker(args.tracker, face::choose_backend(args.backend, args.device, layouts, log), layouts);
+  face::MultiTracker tracker(args.tracker, make_backend(args, model, layouts, log), layouts);
   for (size_t s = 0; s < streams.size(); ++s) {
     const face::FaceGeometry geometry(model, inits[s].shape_units);
     tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
@@ -203,6 +227,24 @@ int main(int argc, char** argv) {
   app.add_option("--detector", args.detector, "face detector for --init auto: dlib (68 landmarks), haar (box only), "
                                               "or auto (dlib when built in and installed)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "dlib", "haar"}));
+  app.add_option("--init-frames", args.init_frames,
+                 "--init auto fits one shape to the landmarks of this many first frames (1: frame 0 alone)")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--init-landmark-sigma", args.init_fit.landmark_sigma,
+                 "--init auto: a landmark's expected error, in face widths")
+      ->capture_default_str();
+  app.add_option("--init-shape-sigma", args.init_fit.shape_sigma,
+                 "--init auto: the spread of a shape unit's vertex displacement across people, in face widths")
+      ->capture_default_str();
+  app.add_option("--init-pitch-sigma", args.init_fit.pitch_sigma_deg,
+                 "--init auto: a prior on the start's pitch around level, in degrees (0: none)")
+      ->capture_default_str();
+  app.add_option("--init-robust-rounds", args.init_fit.robust_rounds,
+                 "--init auto: refits that weigh down landmarks off their vertex in every frame (0: none)")
+      ->capture_default_str();
+  app.add_option("--init-animation-sigma-scale", args.init_animation_sigma_scale,
+                 "--init auto: scales every animation unit's prior spread around neutral")
+      ->capture_default_str();
   app.add_option("--out", args.outs, "TRACK.csv to write per video (written whole or not at all)")->required();
   app.add_option("--overlay", args.overlays, "also write each video with the mesh drawn on it");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 stabilized face images (paper section 4)")
@@ -220,6 +262,19 @@ int main(int argc, char** argv) {
   app.add_flag("--relocate,!--no-relocate", args.relocate,
                "after losing the face, look for it with the detector (and retrain when it has changed); "
                "default on, off = wait for it where it was last seen");
+  app.add_option("--photometric-train", args.tracker.photometric.augment_states,
+                 "zero-target training rows of brightness changes per stage (0: none)")
+      ->capture_default_str();
+  app.add_option("--photometric-augment", args.photometric_augment,
+                 "what those rows change: gain (gain, offset), gradient (also linear gradients), regions (per band)")
+      ->capture_default_str();
+  app.add_option("--photometric-normalize", args.photometric_normalize,
+                 "project a brightness basis (none, gain, gradient, regions) out of every residual, in training and "
+                 "tracking; CPU prototype backend")
+      ->capture_default_str();
+  app.add_option("--photometric-stats", args.photometric_stats,
+                 "project it out of the loss test's residual only (none, gain, gradient, regions); CPU prototype")
+      ->capture_default_str();
   face::tools::add_profile_option(app, args.profile_json);
   app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });
