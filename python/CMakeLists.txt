@@ -29,7 +29,8 @@ set(CCA_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where cmake --install puts the cca_tracker package, relative to the prefix")
 set(package_dir ${CMAKE_BINARY_DIR}/python/cca_tracker)
 
-pybind11_add_module(cca_tracker_python MODULE bindings.cpp)
+# NO_EXTRAS: no link-time optimization, whose lto-wrapper notes -Werror (CI) need not meet.
+pybind11_add_module(cca_tracker_python MODULE NO_EXTRAS bindings.cpp)
 target_link_libraries(cca_tracker_python PRIVATE cca_tracker cca_warnings)
 # The module finds libcca_tracker beside the package once installed.
 file(RELATIVE_PATH module_to_libdir "/${CCA_PYTHON_INSTALL_DIR}/cca_tracker" "/${CMAKE_INSTALL_LIBDIR}")

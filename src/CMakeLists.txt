@@ -2,6 +2,7 @@
 # the backends. Uses vk/ and cca/; neither of those uses it.
 add_library(facetrack STATIC
   backend/cpu_backend.cpp
+  backend/single_pass_batches.cpp
   backend/cpu_backend_options.cpp
   backend/thread_pool.cpp
   backend/tracking_backend.cpp
@@ -21,8 +22,11 @@ add_library(facetrack STATIC
   sfi/warp.cpp
   sfi/warp_avx2.cpp
   track/init_fit.cpp
+  track/landmark_sequence_fit.cpp
   track/loss_check.cpp
   track/multi_tracker.cpp
+  track/photometric.cpp
+  track/photometric_backend.cpp
   track/sfi_sampler.cpp
   track/stages.cpp
   track/tracker.cpp

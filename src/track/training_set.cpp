@@ -1,6 +1,7 @@
 #include "track/training_set.h"
 
 #include "sfi/warp_avx2.h"
+#include "track/photometric.h"
 #include "track/sfi_sampler.h"
 #include "track/training_grid.h"
 
@@ -34,7 +35,11 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
   const int m = static_cast<int>(deltas.size()), p = static_cast<int>(out.params.size());
   out.inputs.resize(m, n);
   out.outputs.resize(m, p);
-  const bool simd = warp == TrainingWarp::kAuto && avx2_warp_available();
+  // A brightness basis projected out of every residual (track/photometric.h)
+  // takes the scalar warp; its zero-target rows come after the states'.
+  const BrightnessTraining brightness(options.photometric, spec.sfi, layout, geometry.model());
+  const bool project = options.photometric.normalize != PhotometricBasis::kNone;
+  const bool simd = warp == TrainingWarp::kAuto && avx2_warp_available() && !project;
   // Residuals are warped a batch of rows at a time and then stored into the
   // column-major inputs, so that each store fills a whole cache line of a
   // column rather than touching one float of every column per state.
@@ -56,6 +61,8 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
         // without branches or conditional loads, which the compiler vectorizes.
         for (int i = 0; i < n; ++i) validity[i] = valid[i];
         for (int i = 0; i < n; ++i) residual[i] = (sample[i] - reference[i]) * validity[i] + 0.0f;
+      } else if (project) {
+        brightness.residual(maps, frame, reference, sample, std::span<float>(residual, n));
       } else {
         warp_residual(layout, maps, frame, reference, sample, std::span<float>(residual, n));
       }
@@ -72,6 +79,7 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
     else
       store(count);
   }
+  brightness.append_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi), out.inputs, out.outputs);
   return out;
 }
 

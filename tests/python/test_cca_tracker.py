@@ -168,7 +168,9 @@ def test_tracking_lets_other_threads_run(seq):
     done, result = threading.Event(), {}
 
     def work():
-        result["track"] = cca_tracker.track_video(seq / "video.mp4", init=seq / "init.json", backend="cpu")
+        # Several runs, so that the whole is long enough to tell (training alone takes ~60 ms).
+        for _ in range(6):
+            result["track"] = cca_tracker.track_video(seq / "video.mp4", init=seq / "init.json", backend="cpu")
         done.set()
 
     thread = threading.Thread(target=work)
