@@ -97,7 +97,9 @@ RidgeSolution ridge_cholesky(const DataMatrix<Scalar>& x,
   out.sigma_max = std::sqrt(top.value);
 
   gram.diagonal().array() += ridge * top.value;
-  const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(gram);
+  // Factorized in place: no second m × m matrix (its fresh pages cost more
+  // than the copy on the project's VM).
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(gram);
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error(
         "ridge_cholesky: Gram + λI is not positive definite");

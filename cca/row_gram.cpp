@@ -106,10 +106,11 @@ CCA_GRAM_AVX2 inline __attribute__((always_inline)) void Accumulate(
 
 // gram(i0 .. i0+15, k0 .. k0+5) += Σ_j p_j[i]·p_j[k] over the block's `count`
 // packed columns p_j (32-byte aligned, `stride` floats apart), summed in
-// float, then added in double.
+// float, then added in double to the entries inside the size × size Gram
+// (the packed rows past `size` are zero padding).
 CCA_GRAM_AVX2 void Tile(const float* packed, Eigen::Index stride,
                         Eigen::Index count, Eigen::Index i0, Eigen::Index k0,
-                        double* gram, Eigen::Index ld) {
+                        double* gram, Eigen::Index size) {
   __m256 l0 = _mm256_setzero_ps(), h0 = l0, l1 = l0, h1 = l0, l2 = l0, h2 = l0,
          l3 = l0, h3 = l0, l4 = l0, h4 = l0, l5 = l0, h5 = l0;
   const float* column = packed;
@@ -124,11 +125,24 @@ CCA_GRAM_AVX2 void Tile(const float* packed, Eigen::Index stride,
     Accumulate(k + 4, a_low, a_high, l4, h4);
     Accumulate(k + 5, a_low, a_high, l5, h5);
   }
-  double* out = gram + k0 * ld + i0;
+  double* out = gram + k0 * size + i0;
   const __m256 sums[2 * kTileCols] = {l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5};
-  for (int c = 0; c < kTileCols; ++c) {
-    AddToDouble(sums[2 * c], out + c * ld);
-    AddToDouble(sums[2 * c + 1], out + c * ld + 8);
+  const Eigen::Index rows = std::min<Eigen::Index>(kTileRows, size - i0);
+  const Eigen::Index cols = std::min<Eigen::Index>(kTileCols, size - k0);
+  if (rows == kTileRows && cols == kTileCols) {
+    for (int c = 0; c < kTileCols; ++c) {
+      AddToDouble(sums[2 * c], out + c * size);
+      AddToDouble(sums[2 * c + 1], out + c * size + 8);
+    }
+    return;
+  }
+  // The last row band or column tile: only the entries inside the Gram.
+  alignas(32) float parts[2 * kTileCols][8];
+  for (int v = 0; v < 2 * kTileCols; ++v) _mm256_store_ps(parts[v], sums[v]);
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      out[c * size + r] += static_cast<double>(parts[2 * c + r / 8][r % 8]);
+    }
   }
 }
 
@@ -149,26 +163,27 @@ Eigen::MatrixXd Avx2Gram(const Eigen::MatrixXf& x,
   const auto m = static_cast<Eigen::Index>(rows.size());
   const Eigen::Index n = x.cols();
   const std::vector<RowRun> runs = RunsOf(rows);
-  // Rows padded with zeros to whole 16-row tiles plus 8, so that the last
-  // 6-column tile of every row band stays inside: no masks, no remainder
-  // kernel; the padded entries of the Gram are zero and dropped at the end.
+  // Packed rows padded with zeros to whole 16-row tiles plus 8, so that the
+  // last 6-column tile of every row band reads inside: no masked loads; Tile
+  // writes only the entries inside the m × m Gram.
   const Eigen::Index stride =
       (m + kTileRows - 1) / kTileRows * kTileRows + 8;
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(stride, stride);
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(m, m);
   AlignedFloats packed(stride * std::min(kRowGramBlock, n));
   for (Eigen::Index j = 0; j < n; j += kRowGramBlock) {
     const Eigen::Index count = std::min(kRowGramBlock, n - j);
     CenteredBlock(x, mean, runs, j, count, packed.data, stride);
     for (Eigen::Index i0 = 0; i0 < m; i0 += kTileRows) {
       // Tiles left of and on the diagonal: columns 0 .. i0 + 15.
-      for (Eigen::Index k0 = 0; k0 < i0 + kTileRows; k0 += kTileCols) {
-        Tile(packed.data, stride, count, i0, k0, gram.data(), stride);
+      const Eigen::Index last = std::min(i0 + kTileRows, m);
+      for (Eigen::Index k0 = 0; k0 < last; k0 += kTileCols) {
+        Tile(packed.data, stride, count, i0, k0, gram.data(), m);
       }
     }
   }
-  Eigen::MatrixXd out = gram.topLeftCorner(m, m);
-  out.triangularView<Eigen::StrictlyUpper>().setZero();
-  return out;
+  // The diagonal tiles also wrote a few entries above the diagonal.
+  gram.triangularView<Eigen::StrictlyUpper>().setZero();
+  return gram;
 }
 
 #endif  // CCA_HAS_AVX2_GRAM
