@@ -29,9 +29,12 @@ struct CorrelationOptions {
 
 // How fit_regression solves for G (cca/regression.h has the formulas).
 enum class RegressionSolver {
-  // kRidgeCholesky where it gives kSpectral's G (ridge > 0, no energy_kept or
+  // kRidgeCholesky where it gives kSpectral's G: ridge > 0, no energy_kept or
   // max_rank cut, and weight_by_correlation or at most as many rows as
-  // columns), else kSpectral.
+  // columns (wide A1 of full row rank has every ρ = 1, where both spectral
+  // forms are the ridge fit). Else kSpectral. Wide but rank-deficient data
+  // whose A2 leaves A1's row space have some ρ < 1, where the unweighted
+  // spectral G differs: ask for kSpectral to get that one.
   kAuto,
   // Weenink's CCA (paper eq. 6 and 8) through the eigendecomposition of A1's
   // Gram: the reference, and the only solver for cuts and ridge = 0.
