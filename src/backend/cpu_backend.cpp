@@ -143,15 +143,15 @@ ResidualStats CpuBackend::stats_one(const Stream& s, SfiKind sfi, const PatchMap
 }
 
 void CpuBackend::blend_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, float alpha, Scratch& scratch,
-                           std::vector<float>& reference) const {
+                           std::span<const float> reference, std::span<float> out) const {
   check_uses(s, sfi);
   if (simd_) {
-    warp_blend_reference_avx2((*layouts_)[sfi], maps, grey_view(s.frame), alpha, reference);
+    warp_blend_reference_avx2((*layouts_)[sfi], maps, grey_view(s.frame), alpha, reference, out);
     return;
   }
   sample(s, sfi, maps, scratch);
   for (size_t k = 0; k < reference.size(); ++k)
-    if (scratch.valid[k]) reference[k] = alpha * reference[k] + (1.0f - alpha) * scratch.sample[k];
+    out[k] = scratch.valid[k] ? alpha * reference[k] + (1.0f - alpha) * scratch.sample[k] : reference[k];
 }
 
 void CpuBackend::solve(int stage_index, std::span<const int> streams, std::span<const PatchMaps* const> maps,
@@ -183,7 +183,8 @@ void CpuBackend::update_reference(SfiKind sfi, std::span<const int> streams, std
   }
   for_each_item(streams.size(), [&](std::size_t i, Scratch& scratch) {
     Stream& s = stream(streams[i]);
-    blend_one(s, sfi, *maps[i], alpha, scratch, s.face.reference[static_cast<int>(sfi)]);
+    std::vector<float>& reference = s.face.reference[static_cast<int>(sfi)];
+    blend_one(s, sfi, *maps[i], alpha, scratch, reference, reference);
   });
 }
 
@@ -217,8 +218,8 @@ FrameResult CpuBackend::track_one(Stream& s, const FrameRequest& request, const 
       if (s.face.reference[sfi].empty()) continue;
       const auto kind = static_cast<SfiKind>(sfi);
       if (kind != SfiKind::kPose) patch_maps_at(geometry, s.camera, at, (*layouts_)[kind], scratch.maps);
-      s.candidate[sfi] = s.face.reference[sfi];
-      blend_one(s, kind, scratch.maps, settings.alpha, scratch, s.candidate[sfi]);
+      s.candidate[sfi].resize(s.face.reference[sfi].size());
+      blend_one(s, kind, scratch.maps, settings.alpha, scratch, s.face.reference[sfi], s.candidate[sfi]);
     }
     s.has_candidate = true;
   }

@@ -73,9 +73,10 @@ class CpuBackend final : public TrackingBackend {
   void solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
                  Eigen::VectorXf& delta) const;
   ResidualStats stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
-  // reference ← α·reference + (1−α)·W(maps, frame) at the valid pixels.
+  // out ← α·reference + (1−α)·W(maps, frame) at the valid pixels, reference
+  // elsewhere (out may be reference itself).
   void blend_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, float alpha, Scratch& scratch,
-                 std::vector<float>& reference) const;
+                 std::span<const float> reference, std::span<float> out) const;
   // One stream's whole frame (the whole-frame path).
   FrameResult track_one(Stream& s, const FrameRequest& request, const BatchSettings& settings, Scratch& scratch) const;
   // Calls body(i, scratch) for i in [0, count) on the pool, each worker with its own scratch.

@@ -271,13 +271,14 @@ CCA_AVX2 ResidualSums sums_kernel(const SfiLayout& layout, const PatchMaps& maps
 // α·x_ref + (1 − α)·x with rounded products and sum, as the scalar backend
 // computes it, where valid; x_ref unchanged elsewhere.
 struct BlendReference {
-  float* x_ref;
+  const float* x_ref;
+  float* out;  // may be x_ref itself
   float alpha;
   CCA_AVX2 void operator()(const Group& g, __m256 x, __m256 valid) {
     const __m256 old = load(x_ref, g);
     const __m256 blended = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(alpha), old),
                                          _mm256_mul_ps(_mm256_set1_ps(1.0f - alpha), x));
-    store(x_ref, g, _mm256_blendv_ps(old, blended, valid));
+    store(out, g, _mm256_blendv_ps(old, blended, valid));
   }
 };
 
@@ -345,11 +346,17 @@ ResidualSums warp_residual_sums_avx2(const SfiLayout& layout, const PatchMaps& m
 
 int warp_blend_reference_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, float alpha,
                               std::span<float> x_ref) {
+  return warp_blend_reference_avx2(layout, maps, frame, alpha, x_ref, x_ref);
+}
+
+int warp_blend_reference_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, float alpha,
+                              std::span<const float> x_ref, std::span<float> out) {
   check_avx2_frame(frame);
   check_warp_maps(layout, maps);
   check_warp_buffer(x_ref.size(), layout, "the reference SFI");
+  check_warp_buffer(out.size(), layout, "the blended reference");
 #if CCA_HAS_AVX2_WARP
-  BlendReference visit{x_ref.data(), alpha};
+  BlendReference visit{x_ref.data(), out.data(), alpha};
   return for_each_group(layout, maps, frame, visit);
 #else
   return 0;

@@ -55,5 +55,8 @@ ResidualSums warp_residual_sums_avx2(const SfiLayout& layout, const PatchMaps& m
 // rounded as α·x_ref + (1 − α)·x in float. Returns the valid count.
 int warp_blend_reference_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, float alpha,
                               std::span<float> x_ref);
+// The same into `out` (every pixel written; x_ref kept), e.g. a candidate reference.
+int warp_blend_reference_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, float alpha,
+                              std::span<const float> x_ref, std::span<float> out);
 
 }  // namespace face
