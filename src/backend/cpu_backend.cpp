@@ -1,7 +1,7 @@
 #include "backend/cpu_backend.h"
 
+#include "backend/host_frames.h"
 #include "sfi/warp_avx2.h"
-#include "track/state_limits.h"
 
 #include <stdexcept>
 #include <utility>
@@ -51,21 +51,14 @@ void CpuBackend::replace_stream(int index, const TrainedFace& face) {
 }
 
 void CpuBackend::set_geometry(int index, const FaceGeometry& geometry, const Camera& camera, cv::Size frame_size) {
-  if (frame_size.width < 2 || frame_size.height < 2) throw std::invalid_argument("frames need at least 2×2 pixels");
   Stream& s = stream(index);
+  s.frame_buffers.make(frame_size);
   s.geometry.emplace(geometry);
   s.camera = camera;
-  for (cv::Mat& buffer : s.frame_buffers) buffer.create(frame_size, CV_8UC1);
 }
 
 cv::Mat CpuBackend::frame_buffer(int index, cv::Size size) {
-  cv::Mat& buffer = stream(index).frame_buffers[submits_ % 2];
-  if (buffer.empty()) throw std::logic_error("stream " + std::to_string(index) + " has no frame size (set_geometry)");
-  if (buffer.size() != size)
-    throw std::invalid_argument("stream " + std::to_string(index) + "'s frames are " + std::to_string(buffer.cols) +
-                                "×" + std::to_string(buffer.rows) + ", not " + std::to_string(size.width) + "×" +
-                                std::to_string(size.height));
-  return buffer;
+  return stream(index).frame_buffers.next(index, size, submits_);
 }
 
 CpuBackend::Stream& CpuBackend::stream(int index) {
@@ -197,27 +190,24 @@ FrameResult CpuBackend::track_one(Stream& s, const FrameRequest& request, const 
   if (request.commit_reference && s.has_candidate) std::swap(s.face.reference, s.candidate);
   s.has_candidate = false;
   const FaceGeometry& geometry = *s.geometry;
-  State b = request.start;
-  for (std::size_t k = 0; k < s.face.stages.size(); ++k) {
-    const LinearStage& stage = s.face.stages[k];
-    for (int it = 0; it < settings.iterations; ++it) {
-      patch_maps_at(geometry, s.camera, b, (*layouts_)[stage.sfi], scratch.maps);
-      solve_one(s, static_cast<int>(k), scratch.maps, scratch, scratch.delta);
-      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= scratch.delta[static_cast<Eigen::Index>(p)];
-      b = clamp_animation(b);
-    }
-  }
+  const State b = iterate_frame(geometry, s.camera, *layouts_, s.face.stages, request.start, settings.iterations,
+                                scratch.maps, [&](int stage, const PatchMaps& maps) -> const Eigen::VectorXf& {
+                                  solve_one(s, stage, maps, scratch, scratch.delta);
+                                  return scratch.delta;
+                                });
   FrameResult result;
   result.state = b;
   // A numeric fault: the residual is measured at the start instead.
-  const State& at = b.allFinite() && b[kTz] > 0.0f ? b : request.start;
-  patch_maps_at(geometry, s.camera, at, (*layouts_)[SfiKind::kPose], scratch.maps);
+  const State& at = is_usable(b) ? b : request.start;
+  // The mesh is posed once at `at` for the statistics and every candidate.
+  geometry.vertices_in_camera(at, scratch.vertices);
+  compute_patch_maps((*layouts_)[SfiKind::kPose], scratch.vertices, s.camera, scratch.maps);
   result.stats = stats_one(s, SfiKind::kPose, scratch.maps, scratch);
   if (settings.alpha < 1.0f) {
     for (int sfi = 0; sfi < kSfiKindCount; ++sfi) {
       if (s.face.reference[sfi].empty()) continue;
       const auto kind = static_cast<SfiKind>(sfi);
-      if (kind != SfiKind::kPose) patch_maps_at(geometry, s.camera, at, (*layouts_)[kind], scratch.maps);
+      if (kind != SfiKind::kPose) compute_patch_maps((*layouts_)[kind], scratch.vertices, s.camera, scratch.maps);
       s.candidate[sfi].resize(s.face.reference[sfi].size());
       blend_one(s, kind, scratch.maps, settings.alpha, scratch, s.face.reference[sfi], s.candidate[sfi]);
     }

@@ -6,6 +6,7 @@
 // other backend is tested against.
 
 #include "backend/cpu_backend_options.h"
+#include "backend/host_frames.h"
 #include "backend/thread_pool.h"
 #include "backend/tracking_backend.h"
 #include "track/sfi_sampler.h"
@@ -50,7 +51,7 @@ class CpuBackend final : public TrackingBackend {
     cv::Mat frame;
     std::optional<FaceGeometry> geometry;  // for the whole-frame path
     Camera camera;
-    std::array<cv::Mat, 2> frame_buffers;  // taking turns (frame_buffer)
+    HostFrameBuffers frame_buffers;
     // x_ref after eq. 11 at the last submit's final state, until committed.
     std::array<std::vector<float>, kSfiKindCount> candidate;
     bool has_candidate = false;
@@ -61,6 +62,7 @@ class CpuBackend final : public TrackingBackend {
     std::vector<std::uint8_t> valid;
     PatchMaps maps;
     Eigen::VectorXf delta;
+    std::vector<Vec3> vertices;  // the mesh posed at a frame's final state
   };
 
   static Stream make_stream(const TrainedFace& face);

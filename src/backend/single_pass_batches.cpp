@@ -1,7 +1,5 @@
 #include "backend/single_pass_batches.h"
 
-#include "track/state_limits.h"
-
 #include <stdexcept>
 #include <string>
 
@@ -19,19 +17,13 @@ SinglePassBatches::Stream& SinglePassBatches::stream(int index) {
 
 void SinglePassBatches::set_geometry(int index, const FaceGeometry& geometry, const Camera& camera,
                                      cv::Size frame_size) {
-  if (frame_size.width < 2 || frame_size.height < 2) throw std::invalid_argument("frames need at least 2×2 pixels");
   Stream& s = stream(index);
+  s.buffers.make(frame_size);
   s.geometry.emplace(geometry);
   s.camera = camera;
-  for (cv::Mat& b : s.buffers) b.create(frame_size, CV_8UC1);
 }
 
-cv::Mat SinglePassBatches::frame_buffer(int index, cv::Size size) {
-  cv::Mat& buffer = stream(index).buffers[submits_ % 2];
-  if (buffer.empty()) throw std::logic_error("stream " + std::to_string(index) + " has no frame size (set_geometry)");
-  if (buffer.size() != size) throw std::invalid_argument("stream " + std::to_string(index) + "'s frames have another size");
-  return buffer;
-}
+cv::Mat SinglePassBatches::frame_buffer(int index, cv::Size size) { return stream(index).buffers.next(index, size, submits_); }
 
 void SinglePassBatches::set_frame(int index, const cv::Mat& grey) {
   take_frame(index, grey);
@@ -65,23 +57,17 @@ void SinglePassBatches::submit(std::span<const FrameRequest> batch, const BatchS
       take_frame(r.stream, st.frame);
     }
     const std::vector<int> one = {r.stream};
-    State b = r.start;
     PatchMaps maps;
     std::vector<Eigen::VectorXf> delta(1);
-    const std::vector<LinearStage>& stages = trained(r.stream).stages;
-    for (std::size_t stage = 0; stage < stages.size(); ++stage) {
-      for (int it = 0; it < settings.iterations; ++it) {
-        patch_maps_at(*st.geometry, st.camera, b, (*layouts_)[stages[stage].sfi], maps);
-        const PatchMaps* pointer = &maps;
-        solve(static_cast<int>(stage), one, {&pointer, 1}, delta);
-        const std::vector<int>& params = stages[stage].params;
-        for (std::size_t p = 0; p < params.size(); ++p) b[params[p]] -= delta[0][static_cast<Eigen::Index>(p)];
-        b = clamp_animation(b);
-      }
-    }
+    const State b = iterate_frame(*st.geometry, st.camera, *layouts_, trained(r.stream).stages, r.start,
+                                  settings.iterations, maps, [&](int stage, const PatchMaps& at) -> const Eigen::VectorXf& {
+                                    const PatchMaps* pointer = &at;
+                                    solve(stage, one, {&pointer, 1}, delta);
+                                    return delta[0];
+                                  });
     FrameResult& out = results_[i];
     out.state = b;
-    const State& at = b.allFinite() && b[kTz] > 0.0f ? b : r.start;
+    const State& at = is_usable(b) ? b : r.start;
     patch_maps_at(*st.geometry, st.camera, at, (*layouts_)[SfiKind::kPose], maps);
     const PatchMaps* pointer = &maps;
     residual_stats(SfiKind::kPose, one, {&pointer, 1}, {&out.stats, 1});

@@ -7,7 +7,7 @@
 // state and on that frame, only where the request commits it: the same
 // arithmetic as CpuBackend's whole frames.
 
-#include "backend/tracking_backend.h"
+#include "backend/host_frames.h"
 
 #include <array>
 #include <memory>
@@ -36,7 +36,7 @@ class SinglePassBatches : public TrackingBackend {
   struct Stream {
     std::optional<FaceGeometry> geometry;
     Camera camera;
-    std::array<cv::Mat, 2> buffers;  // frame_buffer()'s, taking turns
+    HostFrameBuffers buffers;
     cv::Mat frame, previous;         // the frame set, and the last submitted one
     State last_state = State::Zero();
     float last_alpha = 1.0f;         // < 1: an update of last_state on `previous` waits for a commit

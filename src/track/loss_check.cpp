@@ -7,7 +7,7 @@ namespace face {
 LossReason assess_frame(const TrackedFrame& frame, const TrackerOptions& options, const Camera& camera,
                         cv::Size frame_size, float rest_depth) {
   const State& b = frame.state;
-  if (!b.allFinite() || !(b[kTz] > 0.0f)) return LossReason::kNumeric;
+  if (!is_usable(b)) return LossReason::kNumeric;
   const LossLimits& limits = options.loss;
   for (int axis : {kRx, kRy, kRz})
     if (std::abs(b[axis]) > limits.max_rotation_deg) return LossReason::kImplausiblePose;

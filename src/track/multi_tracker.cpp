@@ -8,6 +8,13 @@
 #include <stdexcept>
 
 namespace face {
+namespace {
+
+void check_start(const State& b0) {
+  if (!is_usable(b0)) throw std::invalid_argument("the initial state must be finite with tz > 0");
+}
+
+}  // namespace
 
 MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<TrackingBackend> backend,
                            std::shared_ptr<const SfiLayouts> layouts)
@@ -29,14 +36,14 @@ MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<Tracki
 
 int MultiTracker::add_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                              const cv::Mat& first_grey) {
-  if (!b0.allFinite() || b0[kTz] <= 0.0f) throw std::invalid_argument("the initial state must be finite with tz > 0");
+  check_start(b0);  // before training, which takes a while
   return add_trained_stream(geometry, camera, b0, first_grey.size(),
                             train_face(geometry, camera, b0, first_grey, options_, *layouts_));
 }
 
 int MultiTracker::add_trained_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                                      cv::Size frame_size, const TrainedFace& face) {
-  if (!b0.allFinite() || b0[kTz] <= 0.0f) throw std::invalid_argument("the initial state must be finite with tz > 0");
+  check_start(b0);
   if (pending_) throw std::logic_error("MultiTracker: a stream is added while frames are being tracked");
   const int index = backend_->add_stream(face, geometry, camera, frame_size);
   if (index != stream_count()) throw std::logic_error("backend stream numbering disagrees with the tracker's");
@@ -117,7 +124,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     TrackedFrame& t = out[i];
     t.state = st.state = results[i].state;
     // A numeric fault: the stream restarts where this frame started.
-    if (!st.state.allFinite() || !(st.state[kTz] > 0.0f)) st.state = start[i];
+    if (!is_usable(st.state)) st.state = start[i];
     const SfiMatch m = match_of(results[i].stats, pixels);
     t.valid_fraction = m.valid_fraction;
     t.normalized_residual = m.normalized_residual;

@@ -29,6 +29,10 @@ struct PerturbationScale {
   float animation[kAnimationSize] = {0.5f, 0.6f, 0.5f, 0.5f, 0.5f, 0.5f, 0.9f, 0.04f, 0.04f};
 };
 
+// A state the tracker can pose: finite, with the face in front of the camera.
+// A numeric fault otherwise (track/loss_check.h).
+inline bool is_usable(const State& b) { return b.allFinite() && b[kTz] > 0.0f; }
+
 inline State clamp_animation(State b) {
   for (int k = 0; k < kAnimationSize; ++k) {
     float& v = b[kPoseSize + k];

@@ -1,0 +1,59 @@
+#pragma once
+// What the host-side backends (the CPU backend, SinglePassBatches) share for
+// whole frames: a stream's two frame buffers that take turns
+// (TrackingBackend::frame_buffer), and eq. 10's iterations over one stream's
+// frame, with Δb from the backend's own solve.
+
+#include "backend/tracking_backend.h"
+#include "track/sfi_sampler.h"
+#include "track/state_limits.h"
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace face {
+
+// Two host images of the stream's frame size; the one a submit count selects is next.
+class HostFrameBuffers {
+ public:
+  void make(cv::Size size) {
+    if (size.width < 2 || size.height < 2) throw std::invalid_argument("frames need at least 2×2 pixels");
+    for (cv::Mat& b : buffers_) b.create(size, CV_8UC1);
+  }
+  cv::Mat next(int stream, cv::Size size, std::uint64_t submits) const {
+    const cv::Mat& buffer = buffers_[submits % 2];
+    if (buffer.empty()) throw std::logic_error("stream " + std::to_string(stream) + " has no frame size (set_geometry)");
+    if (buffer.size() != size)
+      throw std::invalid_argument("stream " + std::to_string(stream) + "'s frames are " + std::to_string(buffer.cols) +
+                                  "×" + std::to_string(buffer.rows) + ", not " + std::to_string(size.width) + "×" +
+                                  std::to_string(size.height));
+    return buffer;
+  }
+
+ private:
+  std::array<cv::Mat, 2> buffers_;
+};
+
+// Every iteration of every stage from `start`: the patch maps of the stage's
+// SFI at b, Δb = solve(stage index, maps) (the stage's entries, in order),
+// b ← clamp_animation(b − Δb). Returns the final b (possibly not usable).
+template <typename Solve>
+State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const SfiLayouts& layouts,
+                    const std::vector<LinearStage>& stages, const State& start, int iterations, PatchMaps& maps,
+                    Solve&& solve) {
+  State b = start;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const LinearStage& stage = stages[k];
+    for (int it = 0; it < iterations; ++it) {
+      patch_maps_at(geometry, camera, b, layouts[stage.sfi], maps);
+      const Eigen::VectorXf& delta = solve(static_cast<int>(k), static_cast<const PatchMaps&>(maps));
+      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= delta[static_cast<Eigen::Index>(p)];
+      b = clamp_animation(b);
+    }
+  }
+  return b;
+}
+
+}  // namespace face
