@@ -9,9 +9,15 @@ add_library(facetrack STATIC
   eval/track_metrics.cpp
   geometry/pose.cpp
   io/atomic_file.cpp
+  io/capture_source.cpp
+  io/decode_ahead.cpp
+  io/frame_source.cpp
+  io/image_source.cpp
   io/init_json.cpp
   io/track_csv.cpp
+  io/track_jsonl.cpp
   io/video.cpp
+  io/video_file_source.cpp
   model/candide_model.cpp
   model/face_geometry.cpp
   model/mesh_orientation.cpp
@@ -43,9 +49,10 @@ target_include_directories(facetrack PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 set_source_files_properties(sfi/warp.cpp sfi/warp_avx2.cpp sfi/patch_maps.cpp model/face_geometry.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(facetrack PUBLIC cca Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads PRIVATE nlohmann_json::nlohmann_json cca_warnings)
 target_include_directories(facetrack SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(facetrack PRIVATE
-  CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CCA_INSTALL_DATADIR="${CMAKE_INSTALL_PREFIX}/share/cca-tracker")
+# Only the model locator needs the build's paths: a define on it alone keeps
+# every other object independent of where the tree is checked out.
+set_source_files_properties(model/model_locator.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CCA_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";CCA_INSTALL_DATADIR=\"${CMAKE_INSTALL_PREFIX}/share/cca-tracker\"")
 
 add_subdirectory(synth)
 add_subdirectory(backend/vulkan)

@@ -7,6 +7,7 @@ add_library(facedetect STATIC
   box_pose.cpp
   detector_choice.cpp
   detector_files.cpp
+  face_roster.cpp
   haar_detector.cpp
 )
 target_include_directories(facedetect PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

@@ -43,15 +43,37 @@ std::optional<AutoInit> AutoInitializer::initialize(const cv::Mat& frame, const 
     why_not_ = std::string(detector_->name()) + " found no face";
     return std::nullopt;
   }
+  std::optional<AutoInit> out = fit(frame, std::move(*detection), known);
+  if (out) out->detect_ms = detect_ms;
+  return out;
+}
 
+std::vector<AutoInit> AutoInitializer::initialize_all(const cv::Mat& frame, const InitSpec& known) {
+  why_not_.clear();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<FaceDetection> detections = detector_->detect_all(to_grey(frame));
+  const double detect_ms = milliseconds_since(start);
+  std::vector<AutoInit> out;
+  for (FaceDetection& detection : detections)
+    if (std::optional<AutoInit> fitted = fit(frame, std::move(detection), known)) {
+      fitted->detect_ms = detect_ms;
+      out.push_back(std::move(*fitted));
+    }
+  if (detections.empty()) why_not_ = std::string(detector_->name()) + " found no face";
+  return out;
+}
+
+std::vector<FaceDetection> AutoInitializer::detect_all(const cv::Mat& frame) { return detector_->detect_all(to_grey(frame)); }
+
+std::optional<AutoInit> AutoInitializer::fit(const cv::Mat& frame, FaceDetection detection, const InitSpec& known) {
   InitSpec spec = known;
   spec.pose.reset();
   spec.vertices_2d.reset();
-  spec.landmarks68 = detection->landmarks68;
+  spec.landmarks68 = detection.landmarks68;
   if (!spec.camera) spec.camera = Camera::default_for(frame.cols, frame.rows);
   if (!spec.landmarks68) {
     const FaceGeometry geometry(*model_, spec.shape_units.value_or(std::vector<float>{}));
-    spec.pose = pose_from_box(detection->box, kHaarFraming, geometry.face_width(), *spec.camera);
+    spec.pose = pose_from_box(detection.box, kHaarFraming, geometry.face_width(), *spec.camera);
   }
   const auto fit_start = std::chrono::steady_clock::now();
   AutoInit out;
@@ -61,15 +83,14 @@ std::optional<AutoInit> AutoInitializer::initialize(const cv::Mat& frame, const 
     why_not_ = std::string(detector_->name()) + " found a face that cannot be fitted: " + e.what();
     return std::nullopt;
   }
-  const float worst = max_fit_rms_ * static_cast<float>(detection->box.width);
+  const float worst = max_fit_rms_ * static_cast<float>(detection.box.width);
   if (out.face.fit_rms_px > worst) {
     why_not_ = std::string(detector_->name()) + "'s landmarks fit the model badly (rms " +
                std::to_string(out.face.fit_rms_px) + " px)";
     return std::nullopt;
   }
   out.fit_ms = milliseconds_since(fit_start);
-  out.detect_ms = detect_ms;
-  out.detection = std::move(*detection);
+  out.detection = std::move(detection);
   out.detector = detector_->name();
   return out;
 }

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace face {
 
@@ -53,6 +54,12 @@ class AutoInitializer {
   // default for the frame), the person's shape units, animation units. Its
   // pose and 2-D points are ignored.
   std::optional<AutoInit> initialize(const cv::Mat& frame, const InitSpec& known = {});
+  // Every face in `frame` that the detector finds and the model fits, the
+  // largest first (why_not() says why a detection was left out, or that
+  // there was none).
+  std::vector<AutoInit> initialize_all(const cv::Mat& frame, const InitSpec& known = {});
+  // The model fitted to a detection in `frame` (found here or by the caller).
+  std::optional<AutoInit> fit(const cv::Mat& frame, FaceDetection detection, const InitSpec& known = {});
 
   // The face in frames[0], with the shape fitted to the landmarks of all of
   // `frames` (the first frames of one video; track/landmark_sequence_fit.h).
@@ -65,6 +72,8 @@ class AutoInitializer {
   int frames_used() const { return frames_used_; }
 
   const FaceDetector& detector() const { return *detector_; }
+  // The detector's faces in `frame` (BGR or grey), largest first, not fitted.
+  std::vector<FaceDetection> detect_all(const cv::Mat& frame);
   // Why kAuto did not get dlib (empty when it did, or another kind was asked for).
   const std::string& note() const { return note_; }
   // Why the last initialize() returned nullopt.

@@ -32,8 +32,8 @@ DlibDetector::~DlibDetector() = default;
 DlibDetector::DlibDetector(DlibDetector&&) noexcept = default;
 DlibDetector& DlibDetector::operator=(DlibDetector&&) noexcept = default;
 
-std::optional<FaceDetection> DlibDetector::detect(const cv::Mat& grey) {
-  if (grey.empty() || grey.type() != CV_8UC1) throw std::invalid_argument("DlibDetector::detect wants a CV_8U frame");
+std::vector<FaceDetection> DlibDetector::detect_all(const cv::Mat& grey) {
+  if (grey.empty() || grey.type() != CV_8UC1) throw std::invalid_argument("DlibDetector::detect_all wants a CV_8U frame");
   const dlib::cv_image<unsigned char> image(grey);
   std::vector<dlib::rectangle> faces;
   if (options_.upsample == 0) {
@@ -46,17 +46,19 @@ std::optional<FaceDetection> DlibDetector::detect(const cv::Mat& grey) {
     const dlib::pyramid_down<2> pyramid;  // the one pyramid_up inverts
     for (auto& r : faces) r = pyramid.rect_down(r, static_cast<unsigned>(options_.upsample));
   }
-  if (faces.empty()) return std::nullopt;
-  const dlib::rectangle largest =
-      *std::max_element(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.area() < b.area(); });
-  const dlib::full_object_detection shape = models_->predictor(image, largest);
-  FaceDetection out;
-  out.box = cv::Rect(static_cast<int>(largest.left()), static_cast<int>(largest.top()),
-                     static_cast<int>(largest.width()), static_cast<int>(largest.height()));
-  std::vector<Eigen::Vector2f> points(shape.num_parts());
-  for (unsigned long k = 0; k < shape.num_parts(); ++k)
-    points[k] = {static_cast<float>(shape.part(k).x()), static_cast<float>(shape.part(k).y())};
-  out.landmarks68 = std::move(points);
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.area() > b.area(); });
+  std::vector<FaceDetection> out;
+  out.reserve(faces.size());
+  for (const dlib::rectangle& face : faces) {
+    const dlib::full_object_detection shape = models_->predictor(image, face);
+    FaceDetection& d = out.emplace_back();
+    d.box = cv::Rect(static_cast<int>(face.left()), static_cast<int>(face.top()), static_cast<int>(face.width()),
+                     static_cast<int>(face.height()));
+    std::vector<Eigen::Vector2f> points(shape.num_parts());
+    for (unsigned long k = 0; k < shape.num_parts(); ++k)
+      points[k] = {static_cast<float>(shape.part(k).x()), static_cast<float>(shape.part(k).y())};
+    d.landmarks68 = std::move(points);
+  }
   return out;
 }
 

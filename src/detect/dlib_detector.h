@@ -26,7 +26,7 @@ class DlibDetector final : public FaceDetector {
   DlibDetector& operator=(DlibDetector&&) noexcept;
 
   std::string_view name() const override { return "dlib"; }
-  std::optional<FaceDetection> detect(const cv::Mat& grey) override;
+  std::vector<FaceDetection> detect_all(const cv::Mat& grey) override;
 
  private:
   struct Models;

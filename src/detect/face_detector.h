@@ -22,9 +22,15 @@ class FaceDetector {
  public:
   virtual ~FaceDetector() = default;
   virtual std::string_view name() const = 0;
-  // `grey` is CV_8U. Returns the largest face found, or nullopt when there is
-  // none; never throws for a frame without a face.
-  virtual std::optional<FaceDetection> detect(const cv::Mat& grey) = 0;
+  // `grey` is CV_8U. Every face found, largest first (none: empty); never
+  // throws for a frame without a face.
+  virtual std::vector<FaceDetection> detect_all(const cv::Mat& grey) = 0;
+  // The largest face found, or nullopt when there is none.
+  std::optional<FaceDetection> detect(const cv::Mat& grey) {
+    std::vector<FaceDetection> all = detect_all(grey);
+    if (all.empty()) return std::nullopt;
+    return std::move(all.front());
+  }
 };
 
 }  // namespace face

@@ -15,16 +15,16 @@ HaarDetector::HaarDetector(const std::filesystem::path& cascade, const HaarDetec
     throw std::runtime_error("cannot load the Haar cascade '" + cascade.string() + "'");
 }
 
-std::optional<FaceDetection> HaarDetector::detect(const cv::Mat& grey) {
-  if (grey.empty() || grey.type() != CV_8UC1) throw std::invalid_argument("HaarDetector::detect wants a CV_8U frame");
+std::vector<FaceDetection> HaarDetector::detect_all(const cv::Mat& grey) {
+  if (grey.empty() || grey.type() != CV_8UC1) throw std::invalid_argument("HaarDetector::detect_all wants a CV_8U frame");
   cv::Mat equalized;
   cv::equalizeHist(grey, equalized);
   std::vector<cv::Rect> faces;
   cascade_.detectMultiScale(equalized, faces, options_.scale_step, options_.min_neighbors, 0,
                             cv::Size(options_.min_face_px, options_.min_face_px));
-  if (faces.empty()) return std::nullopt;
-  FaceDetection out;
-  out.box = *std::max_element(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.area() < b.area(); });
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.area() > b.area(); });
+  std::vector<FaceDetection> out(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) out[i].box = faces[i];
   return out;
 }
 

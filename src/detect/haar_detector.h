@@ -23,7 +23,7 @@ class HaarDetector final : public FaceDetector {
   explicit HaarDetector(const std::filesystem::path& cascade, const HaarDetectorOptions& options = {});
 
   std::string_view name() const override { return "haar"; }
-  std::optional<FaceDetection> detect(const cv::Mat& grey) override;
+  std::vector<FaceDetection> detect_all(const cv::Mat& grey) override;
 
  private:
   cv::CascadeClassifier cascade_;

@@ -4,21 +4,23 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace face {
 
-std::string track_csv_header(int vertex_count) {
+std::string track_csv_header(int vertex_count, bool face_ids) {
   std::string h = "frame,timestamp,success,confidence";
   for (auto name : kPoseNames) (h += ",") += name;
   for (const auto& unit : kTrackedUnits) (h += ",") += unit.csv_name;
   for (int v = 0; v < vertex_count; ++v) h += ",x_" + std::to_string(v);
   for (int v = 0; v < vertex_count; ++v) h += ",y_" + std::to_string(v);
+  if (face_ids) h += ",face_id";
   return h;
 }
 
-void write_track_row(std::ostream& out, const TrackRow& row) {
+void write_track_row(std::ostream& out, const TrackRow& row, bool face_ids) {
   // Enough digits that a read-back state reproduces the vertices to 1e-4 px.
   char buffer[64];
   auto put = [&](double value) {
@@ -32,6 +34,7 @@ void write_track_row(std::ostream& out, const TrackRow& row) {
   for (int k = 0; k < kStateSize; ++k) put(row.state[k]);
   for (const auto& v : row.vertices_in_image) put(v.x());
   for (const auto& v : row.vertices_in_image) put(v.y());
+  if (face_ids) out << ',' << row.face_id;
   out << '\n';
 }
 
@@ -87,6 +90,10 @@ std::vector<TrackRow> read_track_csv(const std::filesystem::path& path) {
     y_col.push_back(column(ys));
   }
 
+  std::optional<size_t> face_col;
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k] == "face_id") face_col = k;
+
   std::vector<TrackRow> rows;
   std::string line;
   for (int line_number = 2; std::getline(in, line); ++line_number) {
@@ -105,6 +112,7 @@ std::vector<TrackRow> read_track_csv(const std::filesystem::path& path) {
     for (int k = 0; k < kStateSize; ++k) row.state[k] = static_cast<float>(get(state_col[k]));
     for (size_t v = 0; v < x_col.size(); ++v)
       row.vertices_in_image.emplace_back(static_cast<float>(get(x_col[v])), static_cast<float>(get(y_col[v])));
+    if (face_col) row.face_id = static_cast<int>(get(*face_col));
     rows.push_back(std::move(row));
   }
   if (in.bad()) throw std::runtime_error(path.string() + ": read error");

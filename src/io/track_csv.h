@@ -1,7 +1,8 @@
 #pragma once
 // TRACK.csv (docs/CONTRACT.md): a header row, then one row per frame:
-// frame,timestamp,success,confidence,pose_Rx..pose_Tz,<9 unit names>,x_0..x_112,y_0..y_112
-// The same format carries ground truth (truth.csv) from cca-synth.
+// frame,timestamp,success,confidence,pose_Rx..pose_Tz,<9 unit names>,x_0..x_112,y_0..y_112[,face_id]
+// cca-track always writes face_id (0 with one face); the same format without
+// it carries ground truth (truth.csv) from cca-synth.
 
 #include "model/face_state.h"
 
@@ -21,10 +22,12 @@ struct TrackRow {
   float confidence = 1.0f;  // [0, 1]
   State state = State::Zero();
   std::vector<Eigen::Vector2f> vertices_in_image;  // one per Candide vertex
+  int face_id = 0;  // which face of the video (0 where the file has no face_id column)
 };
 
-std::string track_csv_header(int vertex_count);
-void write_track_row(std::ostream& out, const TrackRow& row);
+// `face_ids`: with the face_id column after y_112.
+std::string track_csv_header(int vertex_count, bool face_ids = false);
+void write_track_row(std::ostream& out, const TrackRow& row, bool face_ids = false);
 
 // Throws std::runtime_error naming the file and line on malformed input.
 std::vector<TrackRow> read_track_csv(const std::filesystem::path& path);

@@ -5,6 +5,7 @@ target_link_libraries(detect_test_support PUBLIC facesynth PRIVATE cca_warnings)
 target_compile_definitions(detect_test_support PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
 
 cca_add_test(detect_auto_init_test SOURCES auto_init_test.cpp LIBS facedetect detect_test_support)
+cca_add_test(detect_face_roster_test SOURCES face_roster_test.cpp LIBS facedetect)
 cca_add_test(detect_box_pose_test SOURCES box_pose_test.cpp LIBS facedetect detect_test_support)
 cca_add_test(detect_talking_face_test SOURCES talking_face_test.cpp LIBS facedetect detect_test_support)
 target_compile_definitions(detect_talking_face_test PRIVATE CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

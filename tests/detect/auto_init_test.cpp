@@ -132,12 +132,12 @@ TEST(AutoInit, NoFaceInABlankOrNoiseFrameIsAnEmptyResult) {
 class ScatteredLandmarks final : public FaceDetector {
  public:
   std::string_view name() const override { return "scattered"; }
-  std::optional<FaceDetection> detect(const cv::Mat&) override {
+  std::vector<FaceDetection> detect_all(const cv::Mat&) override {
     std::mt19937 random(11);
     std::uniform_real_distribution<float> u(100.0f, 260.0f);
     FaceDetection d{cv::Rect(100, 60, 160, 160), std::vector<Eigen::Vector2f>(68)};
     for (auto& p : *d.landmarks68) p = {u(random), u(random) - 40.0f};
-    return d;
+    return {d};
   }
 };
 

@@ -40,7 +40,7 @@ LoadedSequence video_sequence(const CandideModel& model, const std::string& vide
   out.decode_ms_per_frame = decode_ms / static_cast<double>(out.frames.greys.size());
 
   InitialFaces initial_faces(model, "auto", "cca-bench");
-  const InitialFace face = initial_faces.resolve(init, out.frames.greys[0], video);
+  const InitialFace face = initial_faces.resolve(init, out.frames.greys, video);
   auto geometry = std::make_shared<FaceGeometry>(model, face.shape_units);
   out.frames.geometry = geometry.get();
   out.frames.camera = face.camera;

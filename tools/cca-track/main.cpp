@@ -106,7 +106,14 @@ int run(Arguments& args) {
     st.name = args.videos[s];
     st.video = std::make_unique<face::VideoReader>(args.videos[s]);
     if (!st.video->read(st.frame)) throw std::runtime_error("video '" + st.name + "' has no frame");
-    inits.push_back(initial_faces.resolve(args.inits.size() == 1 ? args.inits[0] : args.inits[s], st.frame, st.name));
+    const std::string& init = args.inits.size() == 1 ? args.inits[0] : args.inits[s];
+    std::vector<cv::Mat> first{st.frame};
+    if (init == "auto") {  // the first frames, for a shape fitted over several
+      face::VideoReader again(st.name);
+      for (cv::Mat f; again.read(f) && static_cast<int>(first.size()) <= initial_faces.auto_frames();)
+        if (again.frames_read() > 1) first.push_back(f.clone());
+    }
+    inits.push_back(initial_faces.resolve(init, first, st.name));
     // Outputs are opened before training so that an unwritable path fails fast.
     st.csv = std::make_unique<face::AtomicTextFile>(args.outs[s]);
     st.csv->stream() << face::track_csv_header(model.vertex_count()) << "\n";

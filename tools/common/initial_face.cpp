@@ -1,8 +1,8 @@
 #include "common/initial_face.h"
 
 #include "io/init_json.h"
-#include "io/video.h"
 
+#include <algorithm>
 #include <iostream>
 #include <stdexcept>
 #include <utility>
@@ -12,15 +12,11 @@ namespace face::tools {
 InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector, std::string tool)
     : model_(model), detector_(parse_detector_kind(detector)), tool_(std::move(tool)) {}
 
-InitialFace InitialFaces::resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name) {
-  if (init != "auto") return resolve_init(read_init_json(init), model_, frame0.size());
-  std::vector<cv::Mat> frames{frame0};
-  if (auto_frames_ > 1) {
-    VideoReader video(video_name);
-    cv::Mat frame;
-    video.read(frame);  // frame 0: the caller's
-    while (static_cast<int>(frames.size()) < auto_frames_ && video.read(frame)) frames.push_back(frame.clone());
-  }
+InitialFace InitialFaces::resolve(const std::string& init, std::span<const cv::Mat> first_frames,
+                                  const std::string& video_name) {
+  if (first_frames.empty()) throw std::invalid_argument("InitialFaces::resolve needs frame 0");
+  if (init != "auto") return resolve_init(read_init_json(init), model_, first_frames[0].size());
+  const auto frames = first_frames.first(std::min<std::size_t>(first_frames.size(), static_cast<std::size_t>(auto_frames_)));
   const auto found = detector().initialize_sequence(frames, auto_fit_);
   if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
   std::cerr << tool_ << ": face found in frame 0 of " << video_name << " by " << found->detector << " in "

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace face::tools {
@@ -22,10 +23,12 @@ class InitialFaces {
   // the tool in what it reports on standard error.
   InitialFaces(const CandideModel& model, const std::string& detector, std::string tool);
 
-  // Throws std::runtime_error with one line when there is no face in `frame0`.
-  // With auto and auto_frames() > 1, `video_name` is opened again to read its
-  // first frames, whose landmarks fit the shape together (AutoInitializer::initialize_sequence).
-  InitialFace resolve(const std::string& init, const cv::Mat& frame0, const std::string& video_name);
+  // The face at first_frames[0] (frame 0 of `video_name`): from an INIT.json,
+  // or with auto found by the detector, its shape fitted to the landmarks of
+  // up to auto_frames() of `first_frames` together
+  // (AutoInitializer::initialize_sequence). Throws std::runtime_error with
+  // one line when there is no face in frame 0.
+  InitialFace resolve(const std::string& init, std::span<const cv::Mat> first_frames, const std::string& video_name);
 
   // How many of a video's first frames --init auto fits (1: frame 0 alone).
   void set_auto_frames(int frames);
@@ -38,11 +41,13 @@ class InitialFaces {
   std::optional<State> relocate(const cv::Mat& grey, const InitialFace& known);
   int relocations() const { return relocations_; }
 
+  // The detector and model fit behind auto, loaded on first use.
+  AutoInitializer& detector();
+
  private:
   const CandideModel& model_;
   DetectorKind detector_;
   std::string tool_;
-  AutoInitializer& detector();
 
   std::unique_ptr<AutoInitializer> auto_;
   int relocations_ = 0;

@@ -1,0 +1,16 @@
+#pragma once
+// The FrameSource implementations behind open_frame_source (io/frame_source.h),
+// one per kind of source; each reads its first frame before it returns.
+
+#include "io/frame_source.h"
+
+#include <memory>
+#include <string>
+
+namespace face::sources {
+
+std::unique_ptr<FrameSource> open_video_file(const std::string& path);
+std::unique_ptr<FrameSource> open_capture(const std::string& spec, SourceKind kind, const SourceOptions& options);
+std::unique_ptr<FrameSource> open_images(const std::string& spec, const SourceOptions& options);
+
+}  // namespace face::sources
