@@ -58,7 +58,7 @@ void CpuBackend::set_geometry(int index, const FaceGeometry& geometry, const Cam
 }
 
 cv::Mat CpuBackend::frame_buffer(int index, cv::Size size) {
-  return stream(index).frame_buffers.next(index, size, submits_);
+  return stream(index).frame_buffers.next(index, size);
 }
 
 CpuBackend::Stream& CpuBackend::stream(int index) {
@@ -73,7 +73,9 @@ const CpuBackend::Stream& CpuBackend::stream(int index) const {
 
 void CpuBackend::set_frame(int index, const cv::Mat& grey) {
   grey_view(grey);  // checks the type
-  stream(index).frame = grey;
+  Stream& s = stream(index);
+  s.frame = grey;
+  s.frame_buffers.frame_set(grey);
 }
 
 template <typename Body>
@@ -232,7 +234,6 @@ void CpuBackend::submit(std::span<const FrameRequest> batch, const BatchSettings
   for_each_item(batch.size(), [&](std::size_t i, Scratch& scratch) {
     results_[i] = track_one(stream(batch[i].stream), batch[i], settings, scratch);
   });
-  ++submits_;
   submitted_ = true;
 }
 

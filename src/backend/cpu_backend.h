@@ -89,7 +89,6 @@ class CpuBackend final : public TrackingBackend {
   bool simd_;
   std::vector<Stream> streams_;
   std::vector<Scratch> scratch_;
-  std::uint64_t submits_ = 0;     // which of each stream's frame buffers is next
   std::vector<FrameResult> results_;
   bool submitted_ = false;        // a batch waits for collect()
   ThreadPool pool_;  // last: its threads stop before the rest is destroyed

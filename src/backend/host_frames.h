@@ -9,21 +9,23 @@
 #include "track/state_limits.h"
 
 #include <array>
-#include <cstdint>
 #include <stdexcept>
 #include <string>
 
 namespace face {
 
-// Two host images of the stream's frame size; the one a submit count selects is next.
+// Two host images of the stream's frame size that take turns: next() is the
+// one that does not hold the stream's current frame, which a batch (or a
+// reference update waiting for its commit) may still read. Per stream, so a
+// stream that sits out batches never has its frame handed out again.
 class HostFrameBuffers {
  public:
   void make(cv::Size size) {
     if (size.width < 2 || size.height < 2) throw std::invalid_argument("frames need at least 2×2 pixels");
     for (cv::Mat& b : buffers_) b.create(size, CV_8UC1);
   }
-  cv::Mat next(int stream, cv::Size size, std::uint64_t submits) const {
-    const cv::Mat& buffer = buffers_[submits % 2];
+  cv::Mat next(int stream, cv::Size size) const {
+    const cv::Mat& buffer = buffers_[1 - current_];
     if (buffer.empty()) throw std::logic_error("stream " + std::to_string(stream) + " has no frame size (set_geometry)");
     if (buffer.size() != size)
       throw std::invalid_argument("stream " + std::to_string(stream) + "'s frames are " + std::to_string(buffer.cols) +
@@ -31,9 +33,15 @@ class HostFrameBuffers {
                                   std::to_string(size.height));
     return buffer;
   }
+  // The stream's frame is now `grey`: when it lies in one of the buffers, the other one is next.
+  void frame_set(const cv::Mat& grey) {
+    for (int i = 0; i < 2; ++i)
+      if (!buffers_[i].empty() && grey.data == buffers_[i].data) current_ = i;
+  }
 
  private:
   std::array<cv::Mat, 2> buffers_;
+  int current_ = 1;  // buffer 0 is handed out first
 };
 
 // Every iteration of every stage from `start`: the patch maps of the stage's

@@ -23,11 +23,13 @@ void SinglePassBatches::set_geometry(int index, const FaceGeometry& geometry, co
   s.camera = camera;
 }
 
-cv::Mat SinglePassBatches::frame_buffer(int index, cv::Size size) { return stream(index).buffers.next(index, size, submits_); }
+cv::Mat SinglePassBatches::frame_buffer(int index, cv::Size size) { return stream(index).buffers.next(index, size); }
 
 void SinglePassBatches::set_frame(int index, const cv::Mat& grey) {
   take_frame(index, grey);
-  stream(index).frame = grey;
+  Stream& s = stream(index);
+  s.frame = grey;
+  s.buffers.frame_set(grey);
 }
 
 void SinglePassBatches::update_references(int s, const State& b, float alpha) {
@@ -75,7 +77,6 @@ void SinglePassBatches::submit(std::span<const FrameRequest> batch, const BatchS
     st.last_alpha = settings.alpha;
     st.previous = st.frame;
   }
-  ++submits_;
   submitted_ = true;
 }
 

@@ -48,7 +48,6 @@ class SinglePassBatches : public TrackingBackend {
   std::shared_ptr<const SfiLayouts> layouts_;
   std::vector<Stream> streams_;
   std::vector<FrameResult> results_;
-  std::uint64_t submits_ = 0;
   bool submitted_ = false;
 };
 

@@ -81,12 +81,14 @@ class TrackingBackend {
     return index;
   }
 
-  // Where stream `stream`'s frame for the next submit can be written (8-bit
-  // grey, `size`: the stream's frame size): memory the backend reads
-  // without a copy (mapped device memory on Vulkan). Two such buffers per
-  // stream take turns, so a decoder can fill the next one while the device
-  // works on the current one. Hand the result to set_frame. Adding a stream
-  // may move them: take them after the streams are added.
+  // Where stream `stream`'s next frame can be written (8-bit grey, `size`:
+  // the stream's frame size): memory the backend reads without a copy
+  // (mapped device memory on Vulkan). Two such buffers per stream take
+  // turns: the one returned never holds the stream's current frame, so a
+  // decoder can fill it while a batch works on that frame, also when the
+  // stream sits out batches. Hand the result to set_frame. It stays valid
+  // until the stream's next frame is submitted, also when streams are added
+  // meanwhile.
   virtual cv::Mat frame_buffer(int stream, cv::Size size) = 0;
   // The stream's current 8-bit grey frame; it must stay alive and unchanged
   // until the next set_frame for that stream.

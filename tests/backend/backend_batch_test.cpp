@@ -176,6 +176,89 @@ TEST_F(BatchTest, FramesDecodedIntoTheFrameBufferAreTrackedInPlace) {
   }
 }
 
+TEST_F(BatchTest, AStreamSittingOutKeepsItsFrameAndItsBufferTurn) {
+  // Stream 1 is listed in batches 0, 3 and 4 only, its next frame decoded in
+  // place while a batch runs and held while it sits out; stream 0, in every
+  // batch, keeps tracking the frame it has.
+  const Streams streams(2);
+  const auto gpu = make_backend(streams.layouts);
+  const auto reference = make_backend(streams.layouts);
+  streams.add_to(*gpu);
+  streams.add_to(*reference);
+  const cv::Size size = streams.frame.size();
+  auto frame_at = [&](int k) { return streams.scene.grey_at(streams.starts[1] + State::Unit(kTx) * 0.01f * float(k)); };
+  const std::vector<bool> with_1 = {true, false, false, true, true};
+  int frame = 0;
+  const void* current = nullptr;
+  cv::Mat ahead = gpu->frame_buffer(1, size);
+  frame_at(frame).copyTo(ahead);
+  for (std::size_t k = 0; k < with_1.size(); ++k) {
+    std::vector<FrameRequest> batch = {{0, streams.starts[0], true}};
+    if (with_1[k]) {
+      batch.push_back({1, streams.starts[1], true});
+      gpu->set_frame(1, ahead);
+      reference->set_frame(1, frame_at(frame++));
+      current = ahead.data;
+      ahead.release();
+    }
+    gpu->submit(batch, {2, 0.9f});
+    if (ahead.empty()) {
+      ahead = gpu->frame_buffer(1, size);
+      EXPECT_NE(static_cast<const void*>(ahead.data), current) << "batch " << k << ": the frame it reads is not handed out";
+      frame_at(frame).copyTo(ahead);
+    }
+    const std::span<const FrameResult> got = gpu->collect();
+    const std::vector<FrameResult> want = run(*reference, batch, {2, 0.9f});
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].state, want[i].state) << "batch " << k;
+  }
+}
+
+TEST_F(BatchTest, FramesGrowingWhileABatchRunsLeaveItsFramesAndHandedOutBuffers) {
+  // The frame store grows (another stream takes a larger frame size) while
+  // a batch runs on it and after the next frames were decoded into it; the
+  // batch, the next one, and one that reuses the current frames agree with
+  // a backend whose store never grew. The validation layer would report the
+  // running batch's buffer being destroyed.
+  const Streams streams(3);
+  const auto gpu = make_backend(streams.layouts);
+  const auto reference = make_backend(streams.layouts);
+  streams.add_to(*gpu);
+  streams.add_to(*reference);
+  const cv::Size size = streams.frame.size();
+  auto frame_at = [&](int k) { return streams.scene.grey_at(streams.starts[0] + State::Unit(kTx) * 0.01f * float(k)); };
+  const std::vector<FrameRequest> batch = {{0, streams.starts[0], true}, {1, streams.starts[1], true}};
+  auto check = [&](std::span<const FrameResult> got, const char* what) {
+    const std::vector<FrameResult> want = run(*reference, batch, {2, 0.9f});
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].state, want[i].state) << what << ", stream " << i;
+      EXPECT_EQ(got[i].stats.residual_sq, want[i].stats.residual_sq) << what << ", stream " << i;
+    }
+  };
+  std::vector<cv::Mat> next(2);
+  for (int s = 0; s < 2; ++s) {
+    cv::Mat buffer = gpu->frame_buffer(s, size);
+    frame_at(1).copyTo(buffer);
+    gpu->set_frame(s, buffer);
+    reference->set_frame(s, frame_at(1));
+  }
+  gpu->submit(batch, {2, 0.9f});
+  for (int s = 0; s < 2; ++s) {
+    next[s] = gpu->frame_buffer(s, size);
+    frame_at(2).copyTo(next[s]);
+  }
+  for (int grow = 1; grow <= 3; ++grow) gpu->frame_buffer(2, {size.width * 2 * grow, size.height * 2 * grow});
+  check(gpu->collect(), "the batch that ran while the store grew");
+  for (int s = 0; s < 2; ++s) {
+    gpu->set_frame(s, next[s]);  // decoded before the store grew
+    reference->set_frame(s, frame_at(2));
+  }
+  check(run(*gpu, batch, {2, 0.9f}), "frames decoded into buffers handed out before it grew");
+  gpu->frame_buffer(2, {size.width * 9, size.height * 9});
+  check(run(*gpu, batch, {2, 0.9f}), "the current frames, carried into the grown store");
+}
+
 TEST_F(BatchTest, MisuseIsAClearError) {
   const Streams streams(2);
   const auto gpu = make_backend(streams.layouts);

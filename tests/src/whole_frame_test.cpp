@@ -138,9 +138,12 @@ TEST(WholeFrameBuffers, TwoBuffersPerStreamTakeTurns) {
   const cv::Mat second = backend.frame_buffer(0, size);
   EXPECT_NE(second.data, first.data) << "the submitted frame stays untouched while the next is decoded";
   backend.collect();
-  backend.submit(batch, {1, 0.9f});
-  EXPECT_EQ(backend.frame_buffer(0, size).data, first.data);
+  backend.submit(batch, {1, 0.9f});  // the same frame again
+  EXPECT_EQ(backend.frame_buffer(0, size).data, second.data) << "the first buffer still holds the stream's frame";
   backend.collect();
+  scene.frames[0].copyTo(second);
+  backend.set_frame(0, second);
+  EXPECT_EQ(backend.frame_buffer(0, size).data, first.data) << "the turns follow the frame set, not the batches";
   EXPECT_THROW(backend.frame_buffer(0, {100, 80}), std::invalid_argument);
   EXPECT_THROW(backend.collect(), std::logic_error);
 }

@@ -162,6 +162,7 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
   has_candidate_.resize(static_cast<std::size_t>(stream_count), false);
 
   frames.flush(context);
+  frames.release_outgrown();  // the previous batch is done with them (check_idle)
   std::uint32_t most_blocks = 1, most_out = 1;
   for (const StageShape& shape : streams.stages()) {
     most_blocks = std::max(most_blocks, blocks_for(shape.pixels));
@@ -194,7 +195,6 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
     recorded_ = wanted;
   }
   context.submit_batch("a batch of " + std::to_string(n) + " streams");
-  frames.advance();
   for (const FrameRequest& q : requests) has_candidate_[q.stream] = settings.alpha < 1.0f;
 }
 

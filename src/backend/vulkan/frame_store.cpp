@@ -1,9 +1,11 @@
 #include "backend/vulkan/frame_store.h"
 
+#include <algorithm>
 #include <cstring>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -89,7 +91,11 @@ void FrameStore::set(int stream, const cv::Mat& grey) {
   if (grey.type() != CV_8UC1) throw std::invalid_argument("the tracker needs 8-bit grey frames");
   check_frame_size(grey.cols, grey.rows);
   Frame& frame = frames_.at(stream);
-  if (grey.cols != frame.width || grey.rows != frame.height) relayout_ = true;
+  if (grey.cols != frame.width || grey.rows != frame.height) {
+    frame.width = grey.cols;
+    frame.height = grey.rows;
+    frame.placed = false;  // regions of the new size at the next flush
+  }
   frame.grey = grey;
   frame.dirty = true;
 }
@@ -99,13 +105,17 @@ cv::Mat FrameStore::next_buffer(VulkanContext& context, int stream, cv::Size siz
   Frame& frame = frames_.at(stream);
   if (size.width != frame.width || size.height != frame.height) {
     frame.grey.release();  // a frame of the old size is no longer the stream's
+    frame.dirty = false;
     frame.width = size.width;
     frame.height = size.height;
-    relayout_ = true;
+    frame.placed = false;
   }
-  if (relayout_) relayout(context);
-  if (layout_ == FrameLayout::kBytes) return cv::Mat(size, CV_8UC1, region_data(frame, next_));
-  cv::Mat& host = frame.host[next_];
+  if (!frame.placed) place(context, frame);
+  if (layout_ == FrameLayout::kBytes) {
+    frame.handed_out = buffer_.generation();
+    return cv::Mat(size, CV_8UC1, region_data(frame, frame.next()));
+  }
+  cv::Mat& host = frame.host[frame.next()];
   host.create(size, CV_8UC1);
   return host;
 }
@@ -133,57 +143,69 @@ void FrameStore::copy_in(Frame& frame, int region) const {
   }
 }
 
-void FrameStore::relayout(VulkanContext& context) {
-  // Frames that live in the buffer about to move (decoded in place) are
-  // kept in host memory until they are copied into their new place.
-  if (buffer_.allocated()) {
-    const std::byte* lo = buffer_.buffer().bytes().data();
-    const std::byte* hi = lo + buffer_.capacity();
-    for (Frame& f : frames_) {
-      const auto* data = reinterpret_cast<const std::byte*>(f.grey.data);
-      if (!f.grey.empty() && data >= lo && data < hi) f.grey = f.grey.clone();
-    }
-  }
-  std::uint64_t end = 0;
+void FrameStore::place(VulkanContext& context, Frame& frame) {
+  const std::uint64_t region = (region_bytes(frame.width, frame.height) + 3u) / 4u * 4u;  // pairs need even bases
+  if (end_ + 2 * region > 0xFFFFFFFFull) throw std::length_error("the streams' frames need more than 4 GiB");
+  frame.pair_shift = layout_ == FrameLayout::kPairs ? pair_shift_for(frame_bytes(frame.width, frame.height)) : 0u;
+  frame.offset = {end_, end_ + region};
+  end_ += 2 * region;
+  frame.current = -1;
+  frame.dirty = !frame.grey.empty();  // set at this size before it had regions
+  frame.placed = true;
+  grow(context);
+}
+
+void FrameStore::grow(VulkanContext& context) {
+  const std::uint64_t generation = buffer_.generation();
+  std::optional<vkc::Buffer> old = buffer_.grow(context, std::max<std::uint64_t>(end_, 4));
+  if (!old) return;
+  // Only the current regions: nobody writes them (next_buffer() hands out
+  // the others, which a decoder may be filling now), and a batch or single
+  // pass may read them again without a new set().
+  const std::byte* from = old->bytes().data();
+  std::byte* to = buffer_.buffer().bytes().data();
   for (Frame& f : frames_) {
-    if (!f.grey.empty()) {
-      f.width = f.grey.cols;
-      f.height = f.grey.rows;
-    }
-    f.pair_shift = layout_ == FrameLayout::kPairs ? pair_shift_for(frame_bytes(f.width, f.height)) : 0u;
-    for (std::uint64_t& offset : f.offset) {
-      offset = end;
-      end += (region_bytes(f.width, f.height) + 3u) / 4u * 4u;  // pairs need even bases
-    }
-    f.current = -1;
-    f.dirty = !f.grey.empty();
+    if (!f.placed || f.current < 0 || f.dirty) continue;
+    const std::uint64_t offset = f.offset[f.current];
+    std::memcpy(to + offset, from + offset, region_bytes(f.width, f.height));
+    if (layout_ == FrameLayout::kBytes) f.grey = cv::Mat(f.height, f.width, CV_8UC1, to + offset);
   }
-  if (end > 0xFFFFFFFFull) throw std::length_error("the streams' frames need more than 4 GiB");
-  buffer_.reserve(context, std::max<std::uint64_t>(end, 4), false);
-  relayout_ = false;
+  // Frames set but not flushed yet may lie in the old buffer (decoded in
+  // place): they are copied from there at the flush, and then it goes.
+  outgrown_.push_back({generation, std::move(*old)});
+}
+
+void FrameStore::release_outgrown() {
+  std::erase_if(outgrown_, [&](const Outgrown& o) {
+    return std::none_of(frames_.begin(), frames_.end(), [&](const Frame& f) { return f.handed_out == o.generation; });
+  });
 }
 
 void FrameStore::flush(VulkanContext& context) {
-  if (relayout_) relayout(context);
+  for (Frame& f : frames_)
+    if (f.dirty && !f.placed) place(context, f);
   for (Frame& f : frames_) {
     if (!f.dirty) continue;
+    const int region = f.next();
     // Decoded in place (next_buffer): already where the batch reads it.
-    const bool in_place = layout_ == FrameLayout::kBytes && f.grey.data == region_data(f, next_) &&
+    const bool in_place = layout_ == FrameLayout::kBytes && f.grey.data == region_data(f, region) &&
                           f.grey.isContinuous();
-    if (!in_place) copy_in(f, next_);
-    f.current = next_;
+    if (!in_place) copy_in(f, region);
+    if (layout_ == FrameLayout::kBytes) f.grey = cv::Mat(f.height, f.width, CV_8UC1, region_data(f, region));
+    f.current = region;
     f.dirty = false;
+    f.handed_out = 0;
   }
 }
 
 std::uint64_t FrameStore::bytes(int stream) const {
   const Frame& f = frames_.at(stream);
-  return 2 * region_bytes(f.width, f.height);
+  return f.placed ? 2 * region_bytes(f.width, f.height) : 0;
 }
 
 shaders::FaceSlot FrameStore::slot(int stream) const {
   const Frame& f = frames_.at(stream);
-  if (f.grey.empty() || f.current < 0 || f.dirty || relayout_)
+  if (f.grey.empty() || !f.placed || f.current < 0 || f.dirty)
     throw std::logic_error("stream " + std::to_string(stream) + " has no frame on the device (set_frame, then flush)");
   const std::uint64_t offset = f.offset[f.current];
   const auto base = static_cast<std::uint32_t>(layout_ == FrameLayout::kQuads ? offset / 4 : offset);

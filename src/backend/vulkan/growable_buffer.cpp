@@ -1,5 +1,6 @@
 #include "backend/vulkan/growable_buffer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -13,11 +14,28 @@ const vkc::Buffer& GrowableBuffer::buffer() const {
   return *buffer_;
 }
 
+namespace {
+
+VkDeviceSize grown_size(VkDeviceSize capacity, VkDeviceSize bytes) {
+  VkDeviceSize size = std::max<VkDeviceSize>(capacity, 256);
+  while (size < bytes) size *= 2;
+  return size;
+}
+
+}  // namespace
+
+std::optional<vkc::Buffer> GrowableBuffer::grow(VulkanContext& context, VkDeviceSize bytes) {
+  if (buffer_ && buffer_->size() >= bytes) return std::nullopt;
+  vkc::Buffer grown(context.device(), grown_size(capacity(), bytes), usage_, kind_, name_);
+  std::optional<vkc::Buffer> old = std::move(buffer_);
+  buffer_ = std::move(grown);
+  ++generation_;
+  return old;
+}
+
 void GrowableBuffer::reserve(VulkanContext& context, VkDeviceSize bytes, bool keep) {
   if (buffer_ && buffer_->size() >= bytes) return;
-  VkDeviceSize size = std::max<VkDeviceSize>(capacity(), 256);
-  while (size < bytes) size *= 2;
-  vkc::Buffer grown(context.device(), size, usage_, kind_, name_);
+  vkc::Buffer grown(context.device(), grown_size(capacity(), bytes), usage_, kind_, name_);
   if (keep && buffer_) {
     if (kind_ == vkc::MemoryKind::kHostVisible) {
       std::memcpy(grown.bytes().data(), buffer_->bytes().data(), buffer_->size());

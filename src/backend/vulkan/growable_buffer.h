@@ -19,6 +19,10 @@ class GrowableBuffer {
   // Makes room for `bytes`; when it has to move, the old contents come along
   // if `keep` (a device-side copy, or memcpy for host-visible memory).
   void reserve(VulkanContext& context, VkDeviceSize bytes, bool keep);
+  // Makes room for `bytes` without copying anything, and hands back the old
+  // buffer when it moved: the caller keeps it alive while a running batch or
+  // a pointer it handed out may still use it, and copies what it needs.
+  std::optional<vkc::Buffer> grow(VulkanContext& context, VkDeviceSize bytes);
 
   bool allocated() const { return buffer_.has_value(); }
   const vkc::Buffer& buffer() const;  // throws std::logic_error before the first reserve
