@@ -34,6 +34,7 @@ add_library(facetrack STATIC
   track/trained_face.cpp
   track/training_set.cpp
   track/training_grid.cpp
+  track/training_workers.cpp
 )
 target_include_directories(facetrack PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 # The AVX2 warp must round as the scalar reference does (same valid set, same

@@ -10,6 +10,8 @@
 #include "track/multi_tracker.h"
 
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 namespace cca_tracker {
 namespace {
@@ -21,8 +23,10 @@ LossReason public_loss(face::LossReason reason) {
     case face::LossReason::kImplausiblePose: return LossReason::kImplausiblePose;
     case face::LossReason::kOutOfFrame: return LossReason::kOutOfFrame;
     case face::LossReason::kResidual: return LossReason::kResidual;
+    case face::LossReason::kTraining: break;  // track() waits for every stream's model
   }
-  return LossReason::kNone;
+  throw std::logic_error("internal: a frame that was not tracked (" + std::string(face::to_string(reason)) +
+                         ") reached the API");
 }
 
 std::string stream_frame(int stream) { return "the frame of stream " + std::to_string(stream); }

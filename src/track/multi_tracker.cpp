@@ -3,9 +3,11 @@
 #include "track/loss_check.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace face {
 namespace {
@@ -17,10 +19,13 @@ void check_start(const State& b0) {
 }  // namespace
 
 MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<TrackingBackend> backend,
-                           std::shared_ptr<const SfiLayouts> layouts)
-    : options_(options), backend_(std::move(backend)), layouts_(std::move(layouts)) {
+                           std::shared_ptr<const SfiLayouts> layouts, int training_threads)
+    : options_(options), backend_(std::move(backend)), layouts_(std::move(layouts)), training_threads_(training_threads) {
   options_.Check();
   if (!backend_ || !layouts_) throw std::invalid_argument("the multi-stream tracker needs a backend and SFI layouts");
+  if (training_threads_ < 1)
+    throw std::invalid_argument("the multi-stream tracker needs at least 1 training thread, not " +
+                                std::to_string(training_threads_));
   stages_ = variant_stages(options_.variant);
   for (const StageSpec& spec : stages_)
     if (std::find(used_sfis_.begin(), used_sfis_.end(), spec.sfi) == used_sfis_.end()) used_sfis_.push_back(spec.sfi);
@@ -34,6 +39,15 @@ MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<Tracki
   }
 }
 
+MultiTracker::Stream& MultiTracker::stream(int s) {
+  if (s < 0 || s >= stream_count())
+    throw std::out_of_range("no stream " + std::to_string(s) + " (the tracker has " + std::to_string(stream_count()) +
+                            ")");
+  return streams_[static_cast<std::size_t>(s)];
+}
+
+const MultiTracker::Stream& MultiTracker::stream(int s) const { return const_cast<MultiTracker*>(this)->stream(s); }
+
 int MultiTracker::add_stream(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                              const cv::Mat& first_grey) {
   check_start(b0);  // before training, which takes a while
@@ -45,11 +59,112 @@ int MultiTracker::add_trained_stream(const FaceGeometry& geometry, const Camera&
                                      cv::Size frame_size, const TrainedFace& face) {
   check_start(b0);
   if (pending_) throw std::logic_error("MultiTracker: a stream is added while frames are being tracked");
-  const int index = backend_->add_stream(face, geometry, camera, frame_size);
-  if (index != stream_count()) throw std::logic_error("backend stream numbering disagrees with the tracker's");
   Stream stream{geometry, camera, b0, face.training_seconds, frame_size, b0[kTz], b0};
+  stream.backend_index = backend_->add_stream(face, geometry, camera, frame_size);
   streams_.push_back(std::move(stream));
-  return index;
+  return stream_count() - 1;
+}
+
+int MultiTracker::add_stream_async(const FaceGeometry& geometry, const Camera& camera, const State& b0,
+                                   const cv::Mat& first_grey) {
+  check_start(b0);
+  if (first_grey.empty() || first_grey.type() != CV_8UC1)
+    throw std::invalid_argument("a stream's first frame must be an 8-bit grey image");
+  streams_.push_back(Stream{geometry, camera, b0, 0.0, first_grey.size(), b0[kTz], b0});
+  const int s = stream_count() - 1;
+  start_training(s, b0, first_grey);
+  return s;
+}
+
+void MultiTracker::start_training(int s, const State& b0, const cv::Mat& grey) {
+  if (!workers_) workers_ = std::make_unique<TrainingWorkers>(training_threads_);
+  Stream& st = stream(s);
+  st.training_error = nullptr;
+  // The job owns copies of all it reads: the caller may reuse the frame's
+  // memory, and the stream may move in streams_ meanwhile.
+  st.training = workers_->queue([geometry = st.geometry, camera = st.camera, b0, grey = grey.clone(),
+                                 options = options_, layouts = layouts_, hook = training_hook_, s] {
+    if (hook) hook(s);
+    return train_face(geometry, camera, b0, grey, options, *layouts);
+  });
+}
+
+void MultiTracker::install(int s) {
+  Stream& st = stream(s);
+  try {
+    const TrainedFace face = st.training.get();
+    if (st.backend_index < 0) {
+      st.backend_index = backend_->add_stream(face, st.geometry, st.camera, st.frame_size);
+      st.training_seconds = face.training_seconds;
+    } else {
+      backend_->replace_stream(st.backend_index, face);
+    }
+  } catch (...) {
+    st.training_error = std::current_exception();
+  }
+}
+
+void MultiTracker::install_finished() {
+  for (int s = 0; s < stream_count(); ++s) {
+    std::future<TrainedFace>& f = streams_[static_cast<std::size_t>(s)].training;
+    if (f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready) install(s);
+  }
+}
+
+StreamStatus MultiTracker::status(int s) const {
+  const Stream& st = stream(s);
+  if (st.training.valid()) return StreamStatus::kTraining;
+  if (st.training_error || st.backend_index < 0) return StreamStatus::kFailed;
+  return StreamStatus::kReady;
+}
+
+void MultiTracker::wait_ready(int s) {
+  Stream& st = stream(s);
+  if (st.training.valid()) {
+    if (pending_)
+      throw std::logic_error("MultiTracker::wait_ready(" + std::to_string(s) +
+                             ") between submit() and collect(): collect() first (new models join between batches)");
+    st.training.wait();
+    install(s);
+  }
+  if (st.training_error) std::rethrow_exception(st.training_error);
+}
+
+void MultiTracker::check_listable(int s) const {
+  switch (status(s)) {
+    case StreamStatus::kReady: return;
+    case StreamStatus::kTraining:
+      throw std::logic_error("stream " + std::to_string(s) +
+                             " is listed in a batch while its model is still training (list it once ready())");
+    case StreamStatus::kFailed: break;
+  }
+  std::string why = "unknown error";
+  try {
+    std::rethrow_exception(stream(s).training_error);
+  } catch (const std::exception& e) {
+    why = e.what();
+  } catch (...) {
+  }
+  throw std::logic_error("stream " + std::to_string(s) + " is listed in a batch but its training failed: " + why);
+}
+
+TrackedFrame MultiTracker::untracked(int s) const {
+  TrackedFrame t;
+  t.state = stream(s).state;
+  t.success = false;
+  t.loss = LossReason::kTraining;
+  t.confidence = 0;
+  t.normalized_residual = NAN;
+  t.valid_fraction = 0;
+  return t;
+}
+
+cv::Mat MultiTracker::frame_buffer(int s, cv::Size size) {
+  const Stream& st = stream(s);
+  // Only a ready stream's buffer is sure to be submitted soon; the backend
+  // may not even know the stream yet.
+  if (!ready(s)) return cv::Mat(size, CV_8UC1);
+  return backend_->frame_buffer(st.backend_index, size);
 }
 
 void MultiTracker::compute_maps(SfiKind sfi, std::span<const int> which) {
@@ -61,22 +176,28 @@ void MultiTracker::compute_maps(SfiKind sfi, std::span<const int> which) {
   }
 }
 
-std::vector<bool> MultiTracker::choose_starts(std::span<const cv::Mat> greys) {
-  std::vector<bool> relocated(streams_.size(), false);
-  for (size_t s = 0; s < streams_.size(); ++s) {
-    Stream& st = streams_[s];
+std::vector<bool> MultiTracker::choose_starts(std::span<const StreamFrame> frames) {
+  std::vector<bool> relocated(frames.size(), false);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const int s = frames[i].stream;
+    Stream& st = streams_[static_cast<std::size_t>(s)];
     if (st.lost_run == 0) continue;
     // Where the last frames left the state is not to be trusted: an occluder
     // or a cut drags it anywhere.
     st.state = st.last_good;
     if (relocator_ && (st.lost_run - 1) % options_.recovery.relocate_every == 0) {
-      if (const std::optional<State> found = relocator_(static_cast<int>(s), greys[s])) {
+      if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
         st.state = clamp_animation(*found);
-        relocated[s] = true;
+        relocated[i] = true;
       }
     }
   }
   return relocated;
+}
+
+std::vector<TrackedFrame> MultiTracker::track(std::span<const StreamFrame> frames) {
+  submit(frames);
+  return collect();
 }
 
 std::vector<TrackedFrame> MultiTracker::track(std::span<const cv::Mat> greys) {
@@ -89,21 +210,36 @@ void MultiTracker::submit(std::span<const cv::Mat> greys) {
   if (greys.size() != streams_.size())
     throw std::invalid_argument("track() got " + std::to_string(greys.size()) + " frames for " +
                                 std::to_string(streams_.size()) + " streams");
-  for (std::size_t s = 0; s < streams_.size(); ++s) {
-    if (greys[s].size() != streams_[s].frame_size)
-      throw std::invalid_argument("stream " + std::to_string(s) + "'s frame changed size from " +
-                                  std::to_string(streams_[s].frame_size.width) + "×" +
-                                  std::to_string(streams_[s].frame_size.height) + " to " +
-                                  std::to_string(greys[s].cols) + "×" + std::to_string(greys[s].rows));
-    backend_->set_frame(static_cast<int>(s), greys[s]);
+  for (int s = 0; s < stream_count(); ++s) wait_ready(s);
+  all_frames_.resize(greys.size());
+  for (std::size_t s = 0; s < greys.size(); ++s) all_frames_[s] = {static_cast<int>(s), greys[s]};
+  submit(all_frames_);
+}
+
+void MultiTracker::submit(std::span<const StreamFrame> frames) {
+  if (pending_) throw std::logic_error("MultiTracker::submit: collect() the previous frames first");
+  install_finished();
+  std::vector<bool> listed(streams_.size(), false);
+  for (const StreamFrame& f : frames) {
+    const Stream& st = stream(f.stream);
+    if (listed[static_cast<std::size_t>(f.stream)])
+      throw std::invalid_argument("stream " + std::to_string(f.stream) + " is listed twice in one batch");
+    listed[static_cast<std::size_t>(f.stream)] = true;
+    check_listable(f.stream);
+    if (f.grey.size() != st.frame_size)
+      throw std::invalid_argument("stream " + std::to_string(f.stream) + "'s frame changed size from " +
+                                  std::to_string(st.frame_size.width) + "×" + std::to_string(st.frame_size.height) +
+                                  " to " + std::to_string(f.grey.cols) + "×" + std::to_string(f.grey.rows));
   }
-  pending_greys_.assign(greys.begin(), greys.end());
-  relocated_ = choose_starts(greys);
-  requests_.resize(streams_.size());
-  for (std::size_t s = 0; s < streams_.size(); ++s) {
-    requests_[s].stream = static_cast<int>(s);
-    requests_[s].start = streams_[s].state;
-    requests_[s].commit_reference = streams_[s].trusted;
+  for (const StreamFrame& f : frames) backend_->set_frame(stream(f.stream).backend_index, f.grey);
+  pending_frames_.assign(frames.begin(), frames.end());
+  relocated_ = choose_starts(frames);
+  requests_.resize(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Stream& st = streams_[static_cast<std::size_t>(frames[i].stream)];
+    requests_[i].stream = st.backend_index;
+    requests_[i].start = st.state;
+    requests_[i].commit_reference = st.trusted;
   }
   backend_->submit(requests_, {options_.iterations, options_.alpha});
   pending_ = true;
@@ -114,12 +250,13 @@ std::vector<TrackedFrame> MultiTracker::collect() {
   pending_ = false;
   const std::span<const FrameResult> results = backend_->collect();
   const auto pixels = static_cast<float>((*layouts_)[SfiKind::kPose].pixel_count());
-  std::vector<TrackedFrame> out(streams_.size());
-  std::vector<int> suspects;
-  std::vector<State> start(streams_.size());
-  for (std::size_t i = 0; i < streams_.size(); ++i) {
-    const int s = static_cast<int>(i);
-    Stream& st = streams_[i];
+  const std::size_t n = pending_frames_.size();
+  std::vector<TrackedFrame> out(n);
+  std::vector<int> suspects;  // positions in the batch
+  std::vector<State> start(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int s = pending_frames_[i].stream;
+    Stream& st = streams_[static_cast<std::size_t>(s)];
     start[i] = requests_[i].start;
     TrackedFrame& t = out[i];
     t.state = st.state = results[i].state;
@@ -133,11 +270,12 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     st.trusted = t.success;
     // Found in place and still unlike the reference: maybe the face has changed.
     if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
-      suspects.push_back(s);
+      suspects.push_back(static_cast<int>(i));
     else
       st.mismatched_run = 0;
   }
-  retrain_changed(suspects, start, pending_greys_, out);
+  retrain_changed(suspects, start, out);
+  install_finished();
   return out;
 }
 
@@ -154,7 +292,9 @@ MultiTracker::SfiMatch MultiTracker::match_of(const ResidualStats& st, float pix
 std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, std::span<const int> which) {
   compute_maps(sfi, which);
   std::vector<ResidualStats> stats(which.size());
-  backend_->residual_stats(sfi, which, map_pointers_, stats);
+  backend_streams_.clear();
+  for (int s : which) backend_streams_.push_back(streams_[static_cast<std::size_t>(s)].backend_index);
+  backend_->residual_stats(sfi, backend_streams_, map_pointers_, stats);
   const auto pixels = static_cast<float>((*layouts_)[sfi].pixel_count());
   std::vector<SfiMatch> out(streams_.size());
   for (size_t i = 0; i < which.size(); ++i) out[which[i]] = match_of(stats[i], pixels);
@@ -177,31 +317,37 @@ void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
 }
 
 void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const State> start,
-                                   std::span<const cv::Mat> greys, std::span<TrackedFrame> out) {
+                                   std::span<TrackedFrame> out) {
   // An occluder spoils part of the face, a change of face or light all of it:
   // only a stream whose every SFI mismatches is retrained, or it would learn
   // the occluder.
   for (SfiKind sfi : used_sfis_) {
     if (sfi == SfiKind::kPose || suspects.empty()) continue;
-    const std::vector<SfiMatch> matches = match_references(sfi, suspects);
+    std::vector<int> which;
+    for (int i : suspects) which.push_back(pending_frames_[static_cast<std::size_t>(i)].stream);
+    const std::vector<SfiMatch> matches = match_references(sfi, which);
     std::vector<int> still;
-    for (int s : suspects) {
+    for (int i : suspects) {
+      const int s = pending_frames_[static_cast<std::size_t>(i)].stream;
       if (matches[s].normalized_residual > options_.recovery.retrain_residual)
-        still.push_back(s);
+        still.push_back(i);
       else
         streams_[s].mismatched_run = 0;
     }
     suspects = std::move(still);
   }
-  for (int s : suspects) {
+  for (int i : suspects) {
+    const int s = pending_frames_[static_cast<std::size_t>(i)].stream;
     Stream& st = streams_[s];
     if (++st.mismatched_run < options_.recovery.retrain_after) continue;
-    backend_->replace_stream(s, train_face(st.geometry, st.camera, start[s], greys[s], options_, *layouts_));
-    st.state = st.last_good = start[s];
+    // Trained beside the tracking of the others; the stream sits out until
+    // its new model is in (install()), and then starts from here.
+    start_training(s, start[i], pending_frames_[static_cast<std::size_t>(i)].grey);
+    st.state = st.last_good = start[i];
     st.lost_run = st.mismatched_run = 0;
     st.trusted = false;  // the new reference is this frame's own
     ++st.retrains;
-    out[s].retrained = true;
+    out[i].retrained = true;
   }
 }
 

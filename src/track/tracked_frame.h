@@ -7,8 +7,10 @@
 
 namespace face {
 
-// Why a frame was marked success = 0 (track/loss_check.h).
-enum class LossReason { kNone, kNumeric, kImplausiblePose, kOutOfFrame, kResidual };
+// Why a frame was marked success = 0 (track/loss_check.h), or kTraining: it
+// was not tracked at all, because the stream's model (first or retrained)
+// was still being trained (MultiTracker::untracked).
+enum class LossReason { kNone, kNumeric, kImplausiblePose, kOutOfFrame, kResidual, kTraining };
 
 constexpr std::string_view to_string(LossReason reason) {
   switch (reason) {
@@ -17,6 +19,7 @@ constexpr std::string_view to_string(LossReason reason) {
     case LossReason::kImplausiblePose: return "implausible pose";
     case LossReason::kOutOfFrame: return "face outside the frame";
     case LossReason::kResidual: return "appearance does not match";
+    case LossReason::kTraining: return "not tracked: the model is still training";
   }
   return "unknown";
 }

@@ -16,6 +16,6 @@ Tracker::Tracker(const FaceGeometry& geometry, const Camera& camera, const State
   tracker_.add_stream(geometry, camera, b0, first_grey);
 }
 
-TrackedFrame Tracker::track(const cv::Mat& grey) { return tracker_.track({&grey, 1}).front(); }
+TrackedFrame Tracker::track(const cv::Mat& grey) { return tracker_.track(std::span<const cv::Mat>(&grey, 1)).front(); }
 
 }  // namespace face

@@ -17,6 +17,7 @@ cca_add_test(backend_shader_test SOURCES backend_shader_test.cpp LIBS backend_te
 cca_add_test(backend_tracking_test SOURCES backend_tracking_test.cpp LIBS backend_test_support)
 cca_add_test(backend_profile_test SOURCES backend_profile_test.cpp LIBS backend_test_support)
 cca_add_test(backend_batch_test SOURCES backend_batch_test.cpp LIBS backend_test_support)
+cca_add_test(backend_subset_test SOURCES backend_subset_test.cpp LIBS backend_test_support)
 
 # --profile FILE.json on the tools, run as a user would.
 if(TARGET cca-bench AND TARGET cca-track AND TARGET cca-synth)

@@ -20,3 +20,7 @@ target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/
 cca_add_test(training_set_test SOURCES training_set_test.cpp LIBS facetrack facesynth)
 cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)
 cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)
+# Training beside tracking, and batches of some streams (tests/backend's FaceScene).
+cca_add_test(async_training_test SOURCES async_training_test.cpp
+             ${PROJECT_SOURCE_DIR}/tests/backend/face_scene.cpp LIBS facetrack facesynth)
+target_include_directories(async_training_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend ${CMAKE_CURRENT_SOURCE_DIR})
