@@ -22,3 +22,7 @@ cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesy
 cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)
 cca_add_test(frame_source_test SOURCES frame_source_test.cpp LIBS facetrack)
 cca_add_test(track_output_test SOURCES track_output_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
+# Training beside tracking, and batches of some streams (tests/backend's FaceScene).
+cca_add_test(async_training_test SOURCES async_training_test.cpp
+             ${PROJECT_SOURCE_DIR}/tests/backend/face_scene.cpp LIBS facetrack facesynth)
+target_include_directories(async_training_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend ${CMAKE_CURRENT_SOURCE_DIR})
