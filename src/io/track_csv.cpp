@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,6 +75,14 @@ std::vector<TrackRow> read_track_csv(const std::filesystem::path& path) {
   };
   const size_t frame_col = column("frame"), time_col = column("timestamp"), success_col = column("success"),
                confidence_col = column("confidence");
+  // Optional columns (several faces): absent, the row keeps TrackRow's defaults.
+  auto optional_column = [&](std::string_view name) -> std::optional<size_t> {
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return k;
+    return std::nullopt;
+  };
+  const std::optional<size_t> face_id_col = optional_column("face_id"),
+                              visible_col = optional_column("visible_fraction");
   std::vector<size_t> state_col;
   for (auto name : kPoseNames) state_col.push_back(column(name));
   for (const auto& unit : kTrackedUnits) state_col.push_back(column(unit.csv_name));
@@ -105,6 +114,8 @@ std::vector<TrackRow> read_track_csv(const std::filesystem::path& path) {
     for (int k = 0; k < kStateSize; ++k) row.state[k] = static_cast<float>(get(state_col[k]));
     for (size_t v = 0; v < x_col.size(); ++v)
       row.vertices_in_image.emplace_back(static_cast<float>(get(x_col[v])), static_cast<float>(get(y_col[v])));
+    if (face_id_col) row.face_id = static_cast<int>(get(*face_id_col));
+    if (visible_col) row.visible_fraction = static_cast<float>(get(*visible_col));
     rows.push_back(std::move(row));
   }
   if (in.bad()) throw std::runtime_error(path.string() + ": read error");

@@ -1,7 +1,9 @@
 #pragma once
 // TRACK.csv (docs/CONTRACT.md): a header row, then one row per frame:
 // frame,timestamp,success,confidence,pose_Rx..pose_Tz,<9 unit names>,x_0..x_112,y_0..y_112
-// The same format carries ground truth (truth.csv) from cca-synth.
+// The same format carries ground truth (truth.csv) from cca-synth. Reading
+// also takes the optional face_id and visible_fraction columns (several faces:
+// one row per face and frame).
 
 #include "model/face_state.h"
 
@@ -21,6 +23,8 @@ struct TrackRow {
   float confidence = 1.0f;  // [0, 1]
   State state = State::Zero();
   std::vector<Eigen::Vector2f> vertices_in_image;  // one per Candide vertex
+  int face_id = 0;                // read from a face_id column (0 without one)
+  float visible_fraction = 1.0f;  // read from cca-synth's visible_fraction column (1 without one)
 };
 
 std::string track_csv_header(int vertex_count);

@@ -49,13 +49,12 @@ Degrader::Degrader(const DegradationOptions& options, int frames, double fps, st
     }
 }
 
-float Degrader::occlude(int f, cv::Mat& bgr, const cv::Mat& face_mask,
-                        const std::vector<Eigen::Vector2f>& vertices_in_image) {
+cv::Mat Degrader::occlude(int f, cv::Mat& bgr, const std::vector<Eigen::Vector2f>& target) {
   const double first = static_cast<double>(options_.occlusion_start) * frames_;
   const double last = static_cast<double>(options_.occlusion_end) * frames_;
-  if (!options_.occlusion || f < first || f > last || vertices_in_image.empty()) return 0.0f;
-  Eigen::Vector2f lo = vertices_in_image[0], hi = lo;
-  for (const auto& v : vertices_in_image) {
+  if (!options_.occlusion || f < first || f > last || target.empty()) return {};
+  Eigen::Vector2f lo = target[0], hi = lo;
+  for (const auto& v : target) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
@@ -73,17 +72,22 @@ float Degrader::occlude(int f, cv::Mat& bgr, const cv::Mat& face_mask,
   cv::Mat texture;
   cv::warpAffine(occluder_texture_, texture, texture_to_frame, bgr.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
   texture.copyTo(bgr, shape);
+  return shape;
+}
+
+float hidden_fraction(const cv::Mat& occluder, const cv::Mat& face_mask) {
+  if (occluder.empty() || face_mask.empty()) return 0.0f;
   const int face_pixels = cv::countNonZero(face_mask);
-  return face_pixels > 0 ? static_cast<float>(cv::countNonZero(shape & face_mask)) / static_cast<float>(face_pixels)
+  return face_pixels > 0 ? static_cast<float>(cv::countNonZero(occluder & face_mask)) / static_cast<float>(face_pixels)
                          : 0.0f;
 }
 
-float Degrader::apply(int f, cv::Mat& bgr, const cv::Mat& face_mask,
-                      const std::vector<Eigen::Vector2f>& vertices_in_image) {
-  const float hidden = occlude(f, bgr, face_mask, vertices_in_image);
+cv::Mat Degrader::apply(int f, cv::Mat& bgr, const std::vector<Eigen::Vector2f>& occluder_target,
+                        const std::vector<Eigen::Vector2f>& lit_vertices) {
+  cv::Mat occluder = occlude(f, bgr, occluder_target);
   const double gain = gain_.at(f);
   if (gain != 1.0) bgr.convertTo(bgr, CV_8UC3, gain);
-  lighting_.apply(f, bgr, vertices_in_image);
+  lighting_.apply(f, bgr, lit_vertices);
   if (options_.noise_sigma > 0.0f) {
     // One noise value per pixel for all three channels: grey-level noise.
     cv::RNG rng(0x0015eULL * (seed_ + 1) + static_cast<std::uint64_t>(f));
@@ -96,7 +100,7 @@ float Degrader::apply(int f, cv::Mat& bgr, const cv::Mat& face_mask,
         for (int c = 0; c < 3; ++c) p[x][c] = cv::saturate_cast<uchar>(static_cast<float>(p[x][c]) + n[x]);
     }
   }
-  return hidden;
+  return occluder;
 }
 
 }  // namespace face::synth

@@ -33,13 +33,15 @@ class Degrader {
   Degrader(const DegradationOptions& options, int frames, double fps, std::uint32_t seed, double shadow_edge_x,
            double shadow_soft_px);
 
-  // Degrades frame `f` in place. `face_mask` (CV_8U) marks the face's pixels
-  // and `vertices_in_image` its mesh, to aim the occluder. Returns the fraction
-  // of the face's pixels the occluder hides (0 when none).
-  float apply(int f, cv::Mat& bgr, const cv::Mat& face_mask, const std::vector<Eigen::Vector2f>& vertices_in_image);
+  // Degrades frame `f` in place. The occluder crosses the face whose mesh is
+  // `occluder_target`; the side light spans the box of `lit_vertices` (the
+  // meshes of the faces in view). Returns where the occluder was drawn
+  // (CV_8U, 255 there), empty when it is not in this frame.
+  cv::Mat apply(int f, cv::Mat& bgr, const std::vector<Eigen::Vector2f>& occluder_target,
+                const std::vector<Eigen::Vector2f>& lit_vertices);
 
  private:
-  float occlude(int f, cv::Mat& bgr, const cv::Mat& face_mask, const std::vector<Eigen::Vector2f>& vertices_in_image);
+  cv::Mat occlude(int f, cv::Mat& bgr, const std::vector<Eigen::Vector2f>& target);
 
   DegradationOptions options_;
   int frames_;
@@ -50,5 +52,9 @@ class Degrader {
   float occluder_height_ = 0.5f;  // crossing height within the face's box, 0 top .. 1 bottom
   cv::Mat occluder_texture_;
 };
+
+// The fraction of `face_mask`'s pixels (CV_8U) that `occluder` covers: 0 when
+// either is empty.
+float hidden_fraction(const cv::Mat& occluder, const cv::Mat& face_mask);
 
 }  // namespace face::synth

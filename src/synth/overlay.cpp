@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <array>
 #include <set>
+#include <string>
 #include <utility>
 
 namespace face::synth {
@@ -46,8 +49,38 @@ void draw_mesh_overlay(cv::Mat& bgr, const std::vector<Eigen::Vector2f>& vertice
                    kShift);
 }
 
-void draw_tracked_mesh(cv::Mat& bgr, const TrackRow& row, const std::vector<std::array<int, 3>>& triangles) {
-  draw_mesh_overlay(bgr, row.vertices_in_image, triangles, row.success ? cv::Scalar(80, 255, 80) : cv::Scalar(60, 60, 255));
+cv::Scalar face_colour(int id) {
+  // BGR: green, light blue, yellow, magenta, white, cyan; none near the red of a lost face.
+  static const std::array<cv::Scalar, 6> colours{kTruthColour,           cv::Scalar(255, 200, 60),
+                                                 cv::Scalar(60, 230, 255), cv::Scalar(255, 90, 255),
+                                                 cv::Scalar(235, 235, 235), cv::Scalar(230, 230, 40)};
+  return colours[static_cast<size_t>(std::abs(id)) % colours.size()];
+}
+
+void draw_face_id(cv::Mat& bgr, const std::vector<Eigen::Vector2f>& vertices_in_image, int id, cv::Scalar colour) {
+  if (vertices_in_image.empty()) return;
+  Eigen::Vector2f lo = vertices_in_image[0], hi = lo;
+  for (const auto& v : vertices_in_image) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const std::string text = std::to_string(id);
+  constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+  constexpr double kScale = 0.7;
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, kScale, 2, &baseline);
+  // Centred over the box, kept inside the frame so an id stays readable at the edges.
+  const int x = std::clamp(static_cast<int>(std::lround(0.5f * (lo.x() + hi.x()))) - size.width / 2, 0,
+                           std::max(0, bgr.cols - size.width));
+  const int y = std::clamp(static_cast<int>(std::lround(lo.y())) - 6, size.height, std::max(size.height, bgr.rows - 2));
+  cv::putText(bgr, text, cv::Point(x, y), kFont, kScale, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+  cv::putText(bgr, text, cv::Point(x, y), kFont, kScale, colour, 2, cv::LINE_AA);
+}
+
+void draw_tracked_mesh(cv::Mat& bgr, const TrackRow& row, const std::vector<std::array<int, 3>>& triangles,
+                       bool by_face_id) {
+  const cv::Scalar tracked = by_face_id ? face_colour(row.face_id) : kTruthColour;
+  draw_mesh_overlay(bgr, row.vertices_in_image, triangles, row.success ? tracked : cv::Scalar(60, 60, 255));
 }
 
 }  // namespace face::synth

@@ -18,8 +18,18 @@ void draw_mesh_overlay(cv::Mat& bgr, const std::vector<Eigen::Vector2f>& vertice
                        const std::vector<std::array<int, 3>>& triangles, cv::Scalar colour, int thickness = 1,
                        int vertex_radius = 0);
 
-// A track's mesh for one frame: green where the frame is tracked, red where
-// the tracker marks it lost (success = 0).
-void draw_tracked_mesh(cv::Mat& bgr, const TrackRow& row, const std::vector<std::array<int, 3>>& triangles);
+// A track's mesh for one frame: green (or with `by_face_id` its face's colour,
+// face_colour) where the frame is tracked, red where the tracker marks it lost
+// (success = 0).
+void draw_tracked_mesh(cv::Mat& bgr, const TrackRow& row, const std::vector<std::array<int, 3>>& triangles,
+                       bool by_face_id = false);
+
+// The colour of a single face's true mesh (green), and one colour per face id
+// for several faces (id 0 green as well; distinct for the next few ids).
+inline const cv::Scalar kTruthColour(80, 255, 80);
+cv::Scalar face_colour(int id);
+
+// The face's id written just above its mesh's box, in `colour` on a dark edge.
+void draw_face_id(cv::Mat& bgr, const std::vector<Eigen::Vector2f>& vertices_in_image, int id, cv::Scalar colour);
 
 }  // namespace face::synth

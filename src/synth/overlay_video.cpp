@@ -26,13 +26,16 @@ void OverlayOptions::Check() const {
 int write_overlay_video(const CandideModel& model, const OverlayOptions& options) {
   options.Check();
   const std::vector<TrackRow> rows = read_track_csv(options.track_csv);
-  std::map<int, const TrackRow*> row_of_frame;
+  std::map<int, std::vector<const TrackRow*>> rows_of_frame;  // several with several faces
+  bool several_faces = false;
   for (const TrackRow& row : rows) {
     if (static_cast<int>(row.vertices_in_image.size()) != model.vertex_count())
       throw std::runtime_error("'" + options.track_csv.string() + "' has " +
                                std::to_string(row.vertices_in_image.size()) + " vertices per row; the model has " +
                                std::to_string(model.vertex_count()));
-    row_of_frame[row.frame] = &row;
+    auto& here = rows_of_frame[row.frame];
+    here.push_back(&row);
+    several_faces |= row.face_id != 0 || here.size() > 1;
   }
   VideoReader reader(options.video);
   if (options.png_every > 0) {
@@ -46,12 +49,15 @@ int write_overlay_video(const CandideModel& model, const OverlayOptions& options
   const auto triangles = outward_triangles(model);
   cv::Mat frame;
   // Up to the track's last frame: a track of the first N frames gives an N-frame overlay.
-  const int last = row_of_frame.empty() ? -1 : row_of_frame.rbegin()->first;
+  const int last = rows_of_frame.empty() ? -1 : rows_of_frame.rbegin()->first;
   int f = 0;
   for (; f <= last && reader.read(frame); ++f) {
     if (frame.type() != CV_8UC3) cv::cvtColor(to_grey(frame), frame, cv::COLOR_GRAY2BGR);
-    if (const auto it = row_of_frame.find(f); it != row_of_frame.end())
-      draw_tracked_mesh(frame, *it->second, triangles);
+    if (const auto it = rows_of_frame.find(f); it != rows_of_frame.end())
+      for (const TrackRow* row : it->second) {
+        draw_tracked_mesh(frame, *row, triangles, several_faces);
+        if (several_faces) draw_face_id(frame, row->vertices_in_image, row->face_id, face_colour(row->face_id));
+      }
     cv::putText(frame, std::to_string(f), cv::Point(4, 14), cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(255, 255, 255));
     writer.write(frame);
     if (options.png_every > 0 && f % options.png_every == 0) {

@@ -20,7 +20,9 @@ struct OverlayOptions {
 };
 
 // Returns the number of frames written. Frames whose row says success = 0 get
-// a red mesh, the others green; frames with no row get none.
+// a red mesh, the others green; frames with no row get none. A track of
+// several faces (a face_id column) draws every face of a frame, each in its
+// id's colour and labelled with its id.
 int write_overlay_video(const CandideModel& model, const OverlayOptions& options);
 
 }  // namespace face::synth

@@ -1,77 +1,35 @@
 #include "synth/scene.h"
 
 #include "geometry/pose.h"
-#include "model/mesh_orientation.h"
-#include "synth/face_texture.h"
-#include "synth/noise.h"
-#include "synth/texture_space.h"
 
-#include <opencv2/imgproc.hpp>
-
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <stdexcept>
 
 namespace face::synth {
-namespace {
 
-// Candide-3 vertices of the upper lip's inner edge (corner to corner), and of
-// the lips' outer contour: everything inside it that the mesh leaves open (the
-// mouth when the jaw drops, the slits at the corners) shows the mouth's inside.
-constexpr std::array<int, 5> kUpperInnerLip{88, 81, 87, 82, 89};
-constexpr std::array<int, 3> kLowerInnerLip{84, 40, 83};  // right to left, closing the loop
-constexpr std::array<int, 10> kOuterLips{88, 79, 33, 7, 66, 80, 89, 86, 8, 85};
-
-std::vector<cv::Point> projected(const std::vector<Vec3>& points_in_model, const State& b, const Camera& camera) {
-  const Eigen::Affine3f camera_from_face = camera_from_model(pose_of(b));
-  std::vector<cv::Point> out;
-  for (const Vec3& p : points_in_model) {
-    const Vec3 q = camera_from_face * p;
-    if (q.z() <= 0.0f) return {};
-    const Eigen::Vector2f u = camera.project(q);
-    out.emplace_back(static_cast<int>(std::lround(u.x() * 16.0f)), static_cast<int>(std::lround(u.y() * 16.0f)));
-  }
-  return out;
+float FaceView::visible_fraction() const {
+  if (unclipped_pixels <= 0) return 0.0f;
+  return std::min(1.0f, static_cast<float>(visible_pixels) / static_cast<float>(unclipped_pixels));
 }
-
-void fill(cv::Mat& image, const std::vector<cv::Point>& polygon, const cv::Scalar& colour) {
-  if (polygon.size() < 3) return;
-  std::vector<cv::Point> hull;
-  cv::convexHull(polygon, hull);
-  cv::fillConvexPoly(image, hull, colour, cv::LINE_AA, 4);
-}
-
-}  // namespace
 
 Scene::Scene(const CandideModel& model, std::span<const float> shape_units, cv::Mat texture, cv::Mat background,
              const Camera& camera)
-    : geometry_(model, shape_units),
-      camera_(camera),
-      renderer_(outward_triangles(model), texture, texture_coords(model, TextureSpace::for_model(model))),
-      background_(std::move(background)) {
-  // Colours for the head round the mask, taken from the texture itself so
-  // that a photo texture gets matching hair and neck.
-  const TextureSpace space = TextureSpace::for_model(model);
-  const auto patch = [&](float x, float y) {
-    const Eigen::Vector2f t = space.texel_of(x, y);
-    const cv::Rect r(static_cast<int>(t.x()) - 4, static_cast<int>(t.y()) - 4, 9, 9);
-    return cv::mean(texture(r & cv::Rect(0, 0, texture.cols, texture.rows)));
-  };
-  skin_ = patch(0.3f, -0.15f) * 0.7;  // the neck, in the chin's shadow
-  const cv::Scalar hair = patch(0.0f, 1.0f);
-  cv::RNG rng(0x4a1eULL);
-  const cv::Mat strands = fractal_noise(background_.size(), 6.0f, 3, rng);
-  hair_.create(background_.size(), CV_8UC3);
-  for (int y = 0; y < hair_.rows; ++y)
-    for (int x = 0; x < hair_.cols; ++x) {
-      const float shade = 1.0f + 0.25f * strands.at<float>(y, x);
-      for (int c = 0; c < 3; ++c) hair_.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(hair[c] * shade);
-    }
+    : model_(&model), camera_(camera), background_(std::move(background)) {
+  add_person(shape_units, std::move(texture));
 }
 
-State Scene::rest_state(float face_px) const {
+int Scene::add_person(std::span<const float> shape_units, cv::Mat texture) {
+  people_.emplace_back(*model_, shape_units, std::move(texture), background_.size());
+  return person_count() - 1;
+}
+
+State Scene::rest_state(float face_px, int person) const {
   State b = State::Zero();
-  b[kTz] = camera_.focal_px * geometry_.face_width() / face_px;
-  b[kTy] = 0.1f;  // puts model y = 0.1 (mid-face between the hairline and the chin) at the centre
+  b[kTz] = camera_.focal_px * geometry(person).face_width() / face_px;
+  b[kTy] = kFaceMiddleY;  // puts the face's middle at the centre
   const float centre_x = (static_cast<float>(background_.cols) - 1.0f) / 2.0f - camera_.cx;
   const float centre_y = (static_cast<float>(background_.rows) - 1.0f) / 2.0f - camera_.cy;
   b[kTx] = centre_x * b[kTz] / camera_.focal_px;
@@ -79,60 +37,57 @@ State Scene::rest_state(float face_px) const {
   return b;
 }
 
-void Scene::draw_head(const State& b, cv::Mat& frame) const {
-  // Silhouettes of an ellipsoid skull (hair) and a neck cylinder, behind the mask.
-  std::vector<Vec3> skull, neck;
-  for (int i = 0; i <= 12; ++i)
-    for (int j = 0; j < 24; ++j) {
-      const float theta = std::numbers::pi_v<float> * static_cast<float>(i) / 12.0f;
-      const float phi = 2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / 24.0f;
-      skull.emplace_back(0.72f * std::sin(theta) * std::cos(phi), 0.35f + 0.85f * std::cos(theta),
-                         -0.45f + 0.7f * std::sin(theta) * std::sin(phi));
-    }
-  for (int j = 0; j < 24; ++j) {
-    const float phi = 2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / 24.0f;
-    for (float y : {-0.45f, -2.0f}) neck.emplace_back(0.42f * std::cos(phi), y, -0.4f + 0.32f * std::sin(phi));
-  }
-  fill(frame, projected(neck, b, camera_), skin_);
-  cv::Mat mask(frame.size(), CV_8U, cv::Scalar(0));
-  fill(mask, projected(skull, b, camera_), cv::Scalar(255));
-  hair_.copyTo(frame, mask);
+Eigen::Vector2f facing_angles_deg(const Vec3& middle_in_camera) {
+  // R = Rx(rx)·Ry(ry): R·ẑ = (sin ry, −sin rx·cos ry, cos rx·cos ry) = the unit line of sight.
+  const Vec3 d = middle_in_camera.normalized();
+  constexpr float kDegPerRad = 180.0f / std::numbers::pi_v<float>;
+  return {std::atan2(-d.y(), d.z()) * kDegPerRad, std::asin(std::clamp(d.x(), -1.0f, 1.0f)) * kDegPerRad};
 }
 
-void Scene::draw_mouth_interior(const State& b, cv::Mat& frame) const {
-  std::vector<Vec3> model;
-  geometry_.vertices_in_model(b, model);
-  std::vector<Vec3> opening, inner, teeth;
-  for (int v : kOuterLips) opening.push_back(model[v]);
-  for (int v : kUpperInnerLip) inner.push_back(model[v]);
-  for (int v : kLowerInnerLip) inner.push_back(model[v]);
-  // Upper teeth hang from the upper lip, stopping short of the corners.
-  const std::vector<Vec3> gum{0.5f * (model[88] + model[81]), model[81], model[87], model[82],
-                              0.5f * (model[82] + model[89])};
-  for (const Vec3& p : gum) teeth.push_back(p - Vec3(0.0f, 0.0f, 0.01f));
-  for (auto it = gum.rbegin(); it != gum.rend(); ++it) teeth.push_back(*it - Vec3(0.0f, 0.04f, 0.02f));
-  const std::vector<cv::Point> mouth = projected(opening, b, camera_), gap = projected(inner, b, camera_),
-                               upper_teeth = projected(teeth, b, camera_);
-  if (mouth.empty() || gap.empty() || upper_teeth.empty()) return;  // behind the camera
-  cv::Mat mouth_mask(frame.size(), CV_8U, cv::Scalar(0)), gap_mask = mouth_mask.clone(),
-                                                          teeth_mask = mouth_mask.clone();
-  const auto polygon = [](cv::Mat& mask, const std::vector<cv::Point>& points) {
-    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255), cv::LINE_8, 4);
-  };
-  polygon(mouth_mask, mouth);
-  polygon(gap_mask, gap);
-  polygon(teeth_mask, upper_teeth);
-  frame.setTo(kMouthInterior, mouth_mask);
-  frame.setTo(cv::Scalar(200, 212, 222), gap_mask & teeth_mask);  // teeth only between the lips
+State Scene::facing_state(float face_px, const Eigen::Vector2f& middle_in_image, float depth_factor,
+                          int person) const {
+  State b = State::Zero();
+  b[kTz] = depth_factor * camera_.focal_px * geometry(person).face_width() / face_px;
+  const Vec3 middle((middle_in_image.x() - camera_.cx) * b[kTz] / camera_.focal_px,
+                    (middle_in_image.y() - camera_.cy) * b[kTz] / camera_.focal_px, b[kTz]);
+  const Eigen::Vector2f angles = facing_angles_deg(middle);
+  b[kRx] = angles.x();
+  b[kRy] = angles.y();
+  // The translation that keeps the turned face's middle where it was asked.
+  const Vec3 offset = rotation_from_degrees(b[kRx], b[kRy], 0.0f) * Vec3(0.0f, -kFaceMiddleY, 0.0f);
+  b[kTx] = middle.x() - offset.x();
+  b[kTy] = middle.y() - offset.y();
+  b[kTz] = middle.z() - offset.z();
+  return b;
 }
 
 void Scene::render(const State& b, cv::Mat& frame, cv::Mat* face_mask) {
   background_.copyTo(frame);
-  draw_head(b, frame);
-  draw_mouth_interior(b, frame);
-  geometry_.vertices_in_camera(b, vertices_in_camera_);
-  renderer_.render(vertices_in_camera_, camera_, frame, face_mask ? &triangle_of_pixel_ : nullptr);
-  if (face_mask) *face_mask = triangle_of_pixel_ >= 0;
+  PersonPixels pixels;
+  people_.at(0).draw(b, camera_, frame, face_mask ? &pixels : nullptr);
+  if (face_mask) *face_mask = pixels.face;
+}
+
+void Scene::render(std::span<const State> states, cv::Mat& frame, std::vector<FaceView>& views) {
+  if (states.size() != people_.size())
+    throw std::invalid_argument("the scene has " + std::to_string(people_.size()) + " people, given " +
+                                std::to_string(states.size()) + " states");
+  std::vector<int> order(people_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return states[a][kTz] > states[b][kTz]; });
+
+  background_.copyTo(frame);
+  views.assign(people_.size(), FaceView{});
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int p = order[k];
+    PersonPixels pixels;
+    people_[p].draw(states[p], camera_, frame, &pixels);
+    for (size_t j = 0; j < k; ++j) views[order[j]].visible.setTo(0, pixels.drawn);  // hidden behind p
+    views[p].visible = pixels.face;
+    views[p].in_frame_pixels = cv::countNonZero(pixels.face);
+    views[p].unclipped_pixels = people_[p].face_pixels_unclipped(states[p], camera_);
+  }
+  for (FaceView& view : views) view.visible_pixels = cv::countNonZero(view.visible);
 }
 
 }  // namespace face::synth

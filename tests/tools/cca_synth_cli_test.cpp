@@ -119,6 +119,51 @@ TEST_F(CcaSynthCli, BadOptionsFailWithOneLineAndNoFiles) {
   }
 }
 
+TEST_F(CcaSynthCli, TwoFacesGiveTruthPerFaceAndAnInitEach) {
+  const fs::path out = dir_ / "two";
+  const ToolRun r = run("--faces 2 --frames 100 --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 faces, scenario cross"), std::string::npos) << r.out;
+  for (const char* name : {"video.mp4", "truth.csv", "init.json", "init_0.json", "init_1.json"})
+    EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
+  EXPECT_EQ(entries(out), 5);
+  VideoReader video(out / "video.mp4");
+  EXPECT_EQ(video.size(), cv::Size(640, 480));  // the several-face default
+  const auto rows = read_track_csv(out / "truth.csv");
+  ASSERT_EQ(rows.size(), 200u);  // both faces in view throughout
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k].frame, static_cast<int>(k / 2));
+    EXPECT_EQ(rows[k].face_id, static_cast<int>(k % 2));
+    EXPECT_GT(rows[k].visible_fraction, 0.0f);
+    EXPECT_LE(rows[k].visible_fraction, 1.0f);
+  }
+  const InitSpec init1 = read_init_json(out / "init_1.json");
+  ASSERT_TRUE(init1.vertices_2d.has_value());
+  EXPECT_LT(((*init1.vertices_2d)[0] - rows[1].vertices_in_image[0]).norm(), 1e-3f);
+}
+
+TEST_F(CcaSynthCli, AGivenFrameSizeWinsOverTheSeveralFaceDefault) {
+  const fs::path out = dir_ / "wide";
+  const ToolRun r = run("--faces 3 --scenario still --frames 2 --width 800 --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(VideoReader(out / "video.mp4").size(), cv::Size(800, 480));
+  EXPECT_EQ(read_track_csv(out / "truth.csv").size(), 6u);
+}
+
+TEST_F(CcaSynthCli, BadFaceCountsAndScenariosFailWithOneLineAndNoFiles) {
+  const fs::path out = dir_ / "never";
+  for (const std::string& bad :
+       {std::string("--faces 0"), std::string("--faces 4"), std::string("--faces two"), std::string("--scenario walk"),
+        std::string("--scenario cross"), std::string("--faces 2 --scenario none"), std::string("--faces 2 --frames 50"),
+        std::string("--faces 3 --frames 100 --width 360 --height 288")}) {
+    const ToolRun r = run(bad + " --out '" + out.string() + "'");
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("cca-synth: error:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+}
+
 TEST_F(CcaSynthCli, UnwritableOutFailsWithOneLine) {
   const fs::path file = dir_ / "a_file";
   std::ofstream(file) << "x";

@@ -22,25 +22,38 @@ namespace {
 using face::synth::OverlayOptions;
 using face::synth::SynthOptions;
 
-void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec) {
+// Options whose default differs with several faces (use_several_face_defaults):
+// their help says both.
+std::string both_defaults(const std::string& one_face, const std::string& several) {
+  return " [default: " + one_face + "; " + several + " with --faces 2-3]";
+}
+
+void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec, std::string& scenario) {
   auto& t = o.trajectory;
   auto& d = o.degradation;
-  app.add_option("--out", o.out_dir, "Output folder (created): video.mp4|.avi, init.json, truth.csv");
+  app.add_option("--out", o.out_dir,
+                 "Output folder (created): video.mp4|.avi, init.json, truth.csv (and init_<id>.json per face with "
+                 "several faces)");
+  app.add_option("--faces", o.faces, "Faces in the video, 1-3, each its own person, motion and truth rows")
+      ->capture_default_str();
+  app.add_option("--scenario", scenario,
+                 "What the faces do: " + face::synth::scenario_names() +
+                     " [default: none for 1 face, cross for 2, cross-leave-return for 3]");
   app.add_option("--frames", t.frames, "Number of frames")->capture_default_str();
-  app.add_option("--seed", t.seed, "Seed for the face, background, motion and noise")->capture_default_str();
-  app.add_option("--width", o.width, "Frame width in pixels")->capture_default_str();
-  app.add_option("--height", o.height, "Frame height in pixels")->capture_default_str();
+  app.add_option("--seed", t.seed, "Seed for the faces, background, motion and noise")->capture_default_str();
+  app.add_option("--width", o.width, "Frame width in pixels" + both_defaults("360", "640"));
+  app.add_option("--height", o.height, "Frame height in pixels" + both_defaults("288", "480"));
   app.add_option("--fps", t.fps, "Frame rate")->capture_default_str();
   app.add_option("--face-px", o.face_px, "Face width in pixels at the rest depth")->capture_default_str();
-  app.add_option("--max-yaw", t.max_yaw_deg, "Largest |yaw| in degrees")->capture_default_str();
-  app.add_option("--max-pitch", t.max_pitch_deg, "Largest |pitch| in degrees")->capture_default_str();
-  app.add_option("--max-roll", t.max_roll_deg, "Largest |roll| in degrees")->capture_default_str();
-  app.add_option("--max-shift", t.max_shift, "Largest sideways shift, in face widths (vertical: half)")
-      ->capture_default_str();
-  app.add_option("--depth-change", t.depth_change, "Largest depth change, as a fraction of the rest depth")
-      ->capture_default_str();
-  app.add_option("--animation", t.animation, "Expression amount: scales every unit's range (0: still face)")
-      ->capture_default_str();
+  app.add_option("--max-yaw", t.max_yaw_deg, "Largest |yaw| in degrees" + both_defaults("20", "10"));
+  app.add_option("--max-pitch", t.max_pitch_deg, "Largest |pitch| in degrees" + both_defaults("10", "5"));
+  app.add_option("--max-roll", t.max_roll_deg, "Largest |roll| in degrees" + both_defaults("10", "5"));
+  app.add_option("--max-shift", t.max_shift,
+                 "Largest sideways shift, in face widths (vertical: half)" + both_defaults("0.2", "0.05"));
+  app.add_option("--depth-change", t.depth_change,
+                 "Largest depth change, as a fraction of the rest depth" + both_defaults("0.15", "0.03"));
+  app.add_option("--animation", t.animation,
+                 "Expression amount: scales every unit's range (0: still face)" + both_defaults("1", "0.6"));
   app.add_option("--blink-rate", t.blink_rate, "Blinks per second (0: none)")->capture_default_str();
   app.add_option("--noise", d.noise_sigma, "Grey-level Gaussian noise sigma (0-255 units)")->capture_default_str();
   app.add_option("--gain-drift", d.gain_drift, "Slow brightness drift, largest relative change (0.2 = +-20%)")
@@ -90,20 +103,40 @@ void place_texture_by_dlib(const face::CandideModel& model, SynthOptions& o) {
   std::cerr << "cca-synth: the photo's mesh placed by dlib's landmarks (fit rms " << found->face.fit_rms_px << " px)\n";
 }
 
+// With several faces, the frame size and motion bounds the user left alone
+// take use_several_face_defaults' values.
+void apply_several_face_defaults(const CLI::App& app, SynthOptions& o) {
+  if (o.faces <= 1) return;
+  SynthOptions several = o;
+  face::synth::use_several_face_defaults(several);
+  const auto keep_unless_given = [&](const char* name, auto& field, const auto& value) {
+    if (app.count(name) == 0) field = value;
+  };
+  keep_unless_given("--width", o.width, several.width);
+  keep_unless_given("--height", o.height, several.height);
+  auto &t = o.trajectory, &s = several.trajectory;
+  keep_unless_given("--max-yaw", t.max_yaw_deg, s.max_yaw_deg);
+  keep_unless_given("--max-pitch", t.max_pitch_deg, s.max_pitch_deg);
+  keep_unless_given("--max-roll", t.max_roll_deg, s.max_roll_deg);
+  keep_unless_given("--max-shift", t.max_shift, s.max_shift);
+  keep_unless_given("--depth-change", t.depth_change, s.depth_change);
+  keep_unless_given("--animation", t.animation, s.animation);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "Synthetic face sequences with exact ground truth (video, init.json, truth.csv),\n"
       "and mesh overlays of any TRACK.csv on its video.\n"
-      "  cca-synth --out DIR [options]\n"
+      "  cca-synth --out DIR [--faces N --scenario NAME] [options]\n"
       "  cca-synth overlay VIDEO TRACK.csv OUT [--png-every N --png-dir DIR]"};
   // Usage errors as one line, like every other failure.
   std::string model_path;
   app.add_option("--model", model_path, face::tools::kModelOptionHelp);
   SynthOptions options;
-  std::string codec = "h264";
-  add_sequence_options(app, options, codec);
+  std::string codec = "h264", scenario;
+  add_sequence_options(app, options, codec, scenario);
 
   OverlayOptions overlay;
   CLI::App* overlay_app = app.add_subcommand("overlay", "Draw the mesh of a TRACK.csv on its video");
@@ -124,6 +157,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     options.codec = face::synth::parse_codec(codec);
+    if (!scenario.empty()) options.scenario = face::synth::parse_scenario(scenario);
+    apply_several_face_defaults(app, options);
     const face::CandideModel model = face::load_wfm(face::locate_model(model_path));
     if (options.texture_init == "auto") place_texture_by_dlib(model, options);
     options.Check();
@@ -134,7 +169,11 @@ int main(int argc, char** argv) {
     progress.finish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "cca-synth: wrote " << options.trajectory.frames << " frames (" << ms / options.trajectory.frames
-              << " ms each) to " << video.string() << ", init.json, truth.csv\n";
+              << " ms each) to " << video.string() << ", init.json, truth.csv";
+    if (options.several_faces())
+      std::cout << ", init_0.json.." << "init_" << options.faces - 1 << ".json (" << options.faces << " faces, scenario "
+                << face::synth::scenario_name(options.resolved_scenario()) << ")";
+    std::cout << "\n";
     return 0;
   };
   CCA_TOOL_MAIN(app, argc, argv, "cca-synth", body);
