@@ -13,13 +13,14 @@ struct Named {
   Scenario scenario;
   std::string_view name;
   int min_faces, max_faces;
+  int min_frames;  // so that walks take enough frames for a face's steps to stay small (docs/TRACKING.md)
 };
 constexpr std::array<Named, 5> kScenarios{{
-    {Scenario::kNone, "none", 1, 1},
-    {Scenario::kStill, "still", 2, 3},
-    {Scenario::kCross, "cross", 2, 3},
-    {Scenario::kLeaveReturn, "leave-return", 1, 3},
-    {Scenario::kCrossLeaveReturn, "cross-leave-return", 3, 3},
+    {Scenario::kNone, "none", 1, 1, 1},
+    {Scenario::kStill, "still", 2, 3, 1},
+    {Scenario::kCross, "cross", 2, 3, 100},
+    {Scenario::kLeaveReturn, "leave-return", 1, 3, 100},
+    {Scenario::kCrossLeaveReturn, "cross-leave-return", 3, 3, 150},
 }};
 
 const Named& entry(Scenario scenario) {
@@ -28,39 +29,45 @@ const Named& entry(Scenario scenario) {
   throw std::logic_error("a scenario missing from the name table");
 }
 
-// Walks take this many frames at least, so that a face's steps stay small.
-constexpr int kMinWalkFrames = 20;
-
 // The layout. Depths: the crossing faces differ by about 15%, the one in
 // front about 1.09 times --face-px wide, the one behind 0.94 times.
 constexpr float kNear = 0.92f, kFar = 1.06f;
 // Crossing pair: the one behind higher, so that the one in front hides its lower part only.
 constexpr float kNearY = 0.62f, kFarY = 0.36f;
-constexpr float kWalkStart = 0.15f, kWalkEnd = 0.85f;
-// Leaving: out at kLeaveOut, back in from kReturnStart, in place at kReturnEnd.
-constexpr float kLeaveStart = 0.15f, kLeaveOut = 0.4f, kReturnStart = 0.5f, kReturnEnd = 0.75f;
 
-FacePlan standing(float x, float y = 0.5f, float depth = 1.0f) { return {{{0.0f, x, y, depth}}, {}}; }
+// When things happen, in fractions of the sequence.
+struct Walk {
+  float start, end;  // a crossing walk
+};
+struct Leave {
+  float start, out, back, in;  // starts walking out, is out, starts back, is in place again
+};
+constexpr Walk kCrossing{0.15f, 0.85f};
+constexpr Leave kLeaving{0.15f, 0.4f, 0.5f, 0.75f};
+// Both: one thing at a time, so a tracker's failure says which was too hard:
+// the third face leaves and is back before the other two cross.
+constexpr Leave kLeavingFirst{0.05f, 0.25f, 0.32f, 0.5f};
+constexpr Walk kCrossingAfter{0.5f, 0.95f};
 
-FacePlan walking(float from_x, float to_x, float y, float depth) {
-  return {{{0.0f, from_x, y, depth}, {kWalkStart, from_x, y, depth}, {kWalkEnd, to_x, y, depth}}, {}};
+FacePlan standing(float x) { return {{{0.0f, x, 0.5f, 1.0f}}, {}}; }
+
+FacePlan leaving(float x, const Leave& when) {
+  return {{{0.0f, x, 0.5f, 1.0f},
+           {when.start, x, 0.5f, 1.0f},
+           {when.out, 0.0f, 0.5f, 1.0f, true},
+           {when.back, 0.0f, 0.5f, 1.0f, true},
+           {when.in, x, 0.5f, 1.0f}},
+          // Frontal from half way out until it has settled back.
+          {{0.5f * (when.start + when.out), when.in + 0.05f}}};
 }
 
-FacePlan leaving(float x) {
-  FacePlan plan{{{0.0f, x, 0.5f, 1.0f},
-                 {kLeaveStart, x, 0.5f, 1.0f},
-                 {kLeaveOut, 0.0f, 0.5f, 1.0f, true},
-                 {kReturnStart, 0.0f, 0.5f, 1.0f, true},
-                 {kReturnEnd, x, 0.5f, 1.0f}},
-                // Frontal from just before it is out until it has settled back.
-                {{0.5f * (kLeaveStart + kLeaveOut), kReturnEnd + 0.05f}}};
-  return plan;
-}
-
-std::vector<FacePlan> crossing_pair(float left, float right) {
+std::vector<FacePlan> crossing_pair(float left, float right, const Walk& when) {
+  const auto walking = [&](float from, float to, float y, float depth) {
+    return FacePlan{{{0.0f, from, y, depth}, {when.start, from, y, depth}, {when.end, to, y, depth}}, {}};
+  };
   FacePlan front = walking(left, right, kNearY, kNear), behind = walking(right, left, kFarY, kFar);
   // The one behind comes out from behind the other in the second half of the walk.
-  behind.frontal.emplace_back(0.45f, kWalkEnd);
+  behind.frontal.emplace_back(0.5f * (when.start + when.end) - 0.05f, when.end);
   return {front, behind};
 }
 
@@ -101,11 +108,9 @@ void check_scenario(Scenario scenario, int faces, int frames) {
     throw std::invalid_argument("--scenario " + std::string(n.name) + " needs " + wanted + ", not " +
                                 std::to_string(faces));
   }
-  const bool walks = scenario == Scenario::kCross || scenario == Scenario::kLeaveReturn ||
-                     scenario == Scenario::kCrossLeaveReturn;
-  if (walks && frames < 5 * kMinWalkFrames)
-    throw std::invalid_argument("--scenario " + std::string(n.name) + " needs at least " +
-                                std::to_string(5 * kMinWalkFrames) + " frames (got " + std::to_string(frames) + ")");
+  if (frames < n.min_frames)
+    throw std::invalid_argument("--scenario " + std::string(n.name) + " needs at least " + std::to_string(n.min_frames) +
+                                " frames (got " + std::to_string(frames) + ")");
 }
 
 Waypoint FacePlan::at(double t, float beyond_right_x) const {
@@ -148,18 +153,18 @@ std::vector<FacePlan> plan_faces(Scenario scenario, int faces) {
       if (faces == 2) return {standing(0.3f), standing(0.7f)};
       return {standing(0.19f), standing(0.5f), standing(0.81f)};
     case Scenario::kCross: {
-      if (faces == 2) return crossing_pair(0.22f, 0.78f);
-      std::vector<FacePlan> plans = crossing_pair(0.14f, 0.58f);
+      if (faces == 2) return crossing_pair(0.22f, 0.78f, kCrossing);
+      std::vector<FacePlan> plans = crossing_pair(0.14f, 0.58f, kCrossing);
       plans.push_back(standing(0.84f));
       return plans;
     }
     case Scenario::kLeaveReturn:
-      if (faces == 1) return {leaving(0.5f)};
-      if (faces == 2) return {standing(0.3f), leaving(0.72f)};
-      return {standing(0.19f), standing(0.47f), leaving(0.78f)};
+      if (faces == 1) return {leaving(0.5f, kLeaving)};
+      if (faces == 2) return {standing(0.3f), leaving(0.72f, kLeaving)};
+      return {standing(0.19f), standing(0.47f), leaving(0.78f, kLeaving)};
     case Scenario::kCrossLeaveReturn: {
-      std::vector<FacePlan> plans = crossing_pair(0.14f, 0.58f);
-      plans.push_back(leaving(0.84f));
+      std::vector<FacePlan> plans = crossing_pair(0.14f, 0.58f, kCrossingAfter);
+      plans.push_back(leaving(0.84f, kLeavingFirst));
       return plans;
     }
   }

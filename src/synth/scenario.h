@@ -19,7 +19,7 @@ enum class Scenario {
   kStill,             // 2-3 faces side by side, each moving about its place
   kCross,             // faces 0 and 1 walk past each other, 0 in front, partly hiding 1; a third stands aside
   kLeaveReturn,       // the last face walks out of the frame to the right, stays out, comes back; others stand
-  kCrossLeaveReturn,  // three faces: 0 and 1 cross, 2 leaves and comes back
+  kCrossLeaveReturn,  // three faces: 2 leaves and comes back, then 0 and 1 cross
 };
 
 // One table of names (cca-synth's --scenario): none, still, cross, leave-return, cross-leave-return.

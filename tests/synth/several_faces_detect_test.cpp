@@ -22,13 +22,13 @@ namespace {
 
 using testing::candide;
 
-SynthOptions several(int faces, Scenario scenario, std::uint32_t seed) {
+SynthOptions several(int faces, Scenario scenario, std::uint32_t seed, int frames) {
   SynthOptions o;
   o.out_dir = "unused";
   use_several_face_defaults(o);
   o.faces = faces;
   o.scenario = scenario;
-  o.trajectory.frames = 100;
+  o.trajectory.frames = frames;
   o.trajectory.seed = seed;
   return o;
 }
@@ -72,11 +72,11 @@ struct Scanned {
   std::map<int, std::vector<int>> moments;
 };
 
-Scanned& scanned(int faces, Scenario scenario, std::uint32_t seed) {
+Scanned& scanned(int faces, Scenario scenario, std::uint32_t seed, int frames) {
   static std::map<std::uint32_t, std::unique_ptr<Scanned>> made;
   auto& slot = made[seed];
   if (!slot) {
-    slot = std::make_unique<Scanned>(Scanned{SyntheticSequence(candide(), several(faces, scenario, seed)), {}});
+    slot = std::make_unique<Scanned>(Scanned{SyntheticSequence(candide(), several(faces, scenario, seed, frames)), {}});
     slot->moments = moments_of_full_view(slot->sequence);
   }
   return *slot;
@@ -137,7 +137,7 @@ class SeveralFacesDetected : public ::testing::TestWithParam<DetectorKind> {
 };
 
 TEST_P(SeveralFacesDetected, EveryWholeFaceOfTheCrossing) {
-  auto& [sequence, moments] = scanned(2, Scenario::kCross, 21);
+  auto& [sequence, moments] = scanned(2, Scenario::kCross, 21, 100);
   ASSERT_EQ(moments.at(0), std::vector<int>{0});
   ASSERT_EQ(moments.at(1).size(), 2u) << "face 1: whole at the start and again after the crossing";
   for (const auto& [id, frames] : moments)
@@ -145,7 +145,7 @@ TEST_P(SeveralFacesDetected, EveryWholeFaceOfTheCrossing) {
 }
 
 TEST_P(SeveralFacesDetected, EveryWholeFaceOfThreeWithOneLeaving) {
-  auto& [sequence, moments] = scanned(3, Scenario::kCrossLeaveReturn, 22);
+  auto& [sequence, moments] = scanned(3, Scenario::kCrossLeaveReturn, 22, 150);
   ASSERT_EQ(moments.at(2).size(), 2u) << "face 2: whole at the start and again once back";
   for (const auto& [id, frames] : moments)
     for (int f : frames) expect_found(sequence, f, id);

@@ -29,13 +29,13 @@ namespace {
 
 using testing::candide;
 
-SynthOptions several(int faces, Scenario scenario, std::uint32_t seed) {
+SynthOptions several(int faces, Scenario scenario, std::uint32_t seed, int frames = 100) {
   SynthOptions o;
   o.out_dir = "unused";
   use_several_face_defaults(o);
   o.faces = faces;
   o.scenario = scenario;
-  o.trajectory.frames = 100;
+  o.trajectory.frames = frames;
   o.trajectory.seed = seed;
   return o;
 }
@@ -193,7 +193,7 @@ TEST(SeveralFaces, TwoFacesCrossingHaveTruthThatMatchesTheirPixels) {
 }
 
 TEST(SeveralFaces, ThreeFacesWithOneLeavingHaveTruthThatMatchesTheirPixels) {
-  SyntheticSequence sequence(candide(), several(3, Scenario::kCrossLeaveReturn, 12));
+  SyntheticSequence sequence(candide(), several(3, Scenario::kCrossLeaveReturn, 12, 150));
   std::vector<Alone> alone;
   for (int id = 0; id < 3; ++id) alone.emplace_back(sequence.scene(), id);
   std::map<int, Seen> seen;
@@ -201,11 +201,11 @@ TEST(SeveralFaces, ThreeFacesWithOneLeavingHaveTruthThatMatchesTheirPixels) {
   EXPECT_LT(seen[1].least_visible, 0.8f);     // hidden in part by face 0
   EXPECT_GT(seen[2].least_visible, 0.0f);     // the rows while leaving: partly out
   EXPECT_LT(seen[2].least_visible, 0.5f);
-  EXPECT_LT(seen[2].frames_in_view, 34 - 3);  // out for a while
+  EXPECT_LT(seen[2].frames_in_view, 50 - 3);  // out for a while
 }
 
 TEST(SeveralFaces, TheFaceThatLeavesComesBackNearWhereItLeft) {
-  SyntheticSequence sequence(candide(), several(3, Scenario::kCrossLeaveReturn, 12));
+  SyntheticSequence sequence(candide(), several(3, Scenario::kCrossLeaveReturn, 12, 150));
   std::vector<std::vector<FaceTruth>> rows_of_face(3);
   std::vector<int> frames_of_face2;
   for (int f = 0; f < sequence.frame_count(); ++f) {
@@ -215,8 +215,8 @@ TEST(SeveralFaces, TheFaceThatLeavesComesBackNearWhereItLeft) {
       if (face.id == 2) frames_of_face2.push_back(f);
     }
   }
-  EXPECT_EQ(rows_of_face[0].size(), 100u);
-  EXPECT_EQ(rows_of_face[1].size(), 100u);
+  EXPECT_EQ(rows_of_face[0].size(), 150u);
+  EXPECT_EQ(rows_of_face[1].size(), 150u);
   // One gap, at least 10 frames long.
   int gaps = 0, gap_at = -1;
   for (size_t k = 1; k < frames_of_face2.size(); ++k)
@@ -311,7 +311,7 @@ TEST(SeveralFaces, WritesTruthRowsPerFaceAndAnInitPerFace) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("cca_several_faces_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  SynthOptions options = several(3, Scenario::kCrossLeaveReturn, 15);
+  SynthOptions options = several(3, Scenario::kCrossLeaveReturn, 15, 150);
   options.out_dir = dir;
   options.codec = OutputCodec::kMjpeg;
   write_synthetic_sequence(candide(), options);

@@ -155,7 +155,7 @@ TEST_F(CcaSynthCli, BadFaceCountsAndScenariosFailWithOneLineAndNoFiles) {
   for (const std::string& bad :
        {std::string("--faces 0"), std::string("--faces 4"), std::string("--faces two"), std::string("--scenario walk"),
         std::string("--scenario cross"), std::string("--faces 2 --scenario none"), std::string("--faces 2 --frames 50"),
-        std::string("--faces 3 --frames 100 --width 360 --height 288")}) {
+        std::string("--faces 3 --frames 120"), std::string("--faces 3 --scenario still --frames 3 --width 360 --height 288")}) {
     const ToolRun r = run(bad + " --out '" + out.string() + "'");
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
