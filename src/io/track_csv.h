@@ -1,8 +1,10 @@
 #pragma once
 // TRACK.csv (docs/CONTRACT.md): a header row, then one row per frame:
 // frame,timestamp,success,confidence,pose_Rx..pose_Tz,<9 unit names>,x_0..x_112,y_0..y_112[,face_id]
-// cca-track always writes face_id (0 with one face); the same format without
-// it carries ground truth (truth.csv) from cca-synth.
+// cca-track always writes face_id (0 with one face). The same format carries
+// ground truth (truth.csv) from cca-synth; reading also takes its optional
+// face_id and visible_fraction columns (several faces: one row per face and
+// frame).
 
 #include "model/face_state.h"
 
@@ -22,7 +24,8 @@ struct TrackRow {
   float confidence = 1.0f;  // [0, 1]
   State state = State::Zero();
   std::vector<Eigen::Vector2f> vertices_in_image;  // one per Candide vertex
-  int face_id = 0;  // which face of the video (0 where the file has no face_id column)
+  int face_id = 0;                // read from a face_id column (0 without one)
+  float visible_fraction = 1.0f;  // read from cca-synth's visible_fraction column (1 without one)
 };
 
 // `face_ids`: with the face_id column after y_112.
