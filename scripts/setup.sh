@@ -22,7 +22,7 @@ packages=(
   libeigen3-dev libopencv-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
-  ffmpeg python3-matplotlib
+  ffmpeg python3-matplotlib pngquant
   python3-dev python3-numpy python3-pybind11 python3-pytest
   libdlib-dev libdlib-data opencv-data
 )

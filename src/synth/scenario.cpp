@@ -19,7 +19,7 @@ constexpr std::array<Named, 5> kScenarios{{
     {Scenario::kNone, "none", 1, 1, 1},
     {Scenario::kStill, "still", 2, 3, 1},
     {Scenario::kCross, "cross", 2, 3, 100},
-    {Scenario::kLeaveReturn, "leave-return", 1, 3, 100},
+    {Scenario::kLeaveReturn, "leave-return", 1, 3, 150},
     {Scenario::kCrossLeaveReturn, "cross-leave-return", 3, 3, 150},
 }};
 
@@ -43,7 +43,7 @@ struct Leave {
   float start, out, back, in;  // starts walking out, is out, starts back, is in place again
 };
 constexpr Walk kCrossing{0.15f, 0.85f};
-constexpr Leave kLeaving{0.15f, 0.4f, 0.5f, 0.75f};
+constexpr Leave kLeaving{0.1f, 0.4f, 0.5f, 0.8f};
 // Both: one thing at a time, so a tracker's failure says which was too hard:
 // the third face leaves and is back before the other two cross.
 constexpr Leave kLeavingFirst{0.05f, 0.25f, 0.32f, 0.5f};

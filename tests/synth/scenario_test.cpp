@@ -43,6 +43,7 @@ TEST(Scenario, FaceCountsAndLengthsAreChecked) {
   EXPECT_THROW(check_scenario(Scenario::kLeaveReturn, 0, 300), std::invalid_argument);
   EXPECT_THROW(check_scenario(Scenario::kCross, 2, 60), std::invalid_argument);  // walks too fast
   EXPECT_THROW(check_scenario(Scenario::kCrossLeaveReturn, 3, 120), std::invalid_argument);
+  EXPECT_THROW(check_scenario(Scenario::kLeaveReturn, 1, 120), std::invalid_argument);
   EXPECT_NO_THROW(check_scenario(Scenario::kStill, 3, 10));
   for (int faces = 1; faces <= 3; ++faces) {
     EXPECT_NO_THROW(check_scenario(default_scenario(faces), faces, 300)) << faces;

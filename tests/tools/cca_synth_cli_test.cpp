@@ -7,6 +7,7 @@
 #include "io/video.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -140,6 +141,20 @@ TEST_F(CcaSynthCli, TwoFacesGiveTruthPerFaceAndAnInitEach) {
   const InitSpec init1 = read_init_json(out / "init_1.json");
   ASSERT_TRUE(init1.vertices_2d.has_value());
   EXPECT_LT(((*init1.vertices_2d)[0] - rows[1].vertices_in_image[0]).norm(), 1e-3f);
+
+  // The overlay mode draws both faces, each in its id's colour (0 green, 1 light blue).
+  const ToolRun o = run("overlay '" + (out / "video.mp4").string() + "' '" + (out / "truth.csv").string() + "' '" +
+                        (dir_ / "overlay.avi").string() + "' --png-every 50 --png-dir '" + (dir_ / "png").string() + "'");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const cv::Mat drawn = cv::imread((dir_ / "png" / "frame_000050.png").string());
+  ASSERT_FALSE(drawn.empty());
+  const auto pixels_near = [&](cv::Scalar bgr) {
+    cv::Mat near;
+    cv::inRange(drawn, bgr - cv::Scalar::all(25), bgr + cv::Scalar::all(25), near);
+    return cv::countNonZero(near);
+  };
+  EXPECT_GT(pixels_near(cv::Scalar(80, 255, 80)), 300);
+  EXPECT_GT(pixels_near(cv::Scalar(255, 200, 60)), 300);
 }
 
 TEST_F(CcaSynthCli, AGivenFrameSizeWinsOverTheSeveralFaceDefault) {

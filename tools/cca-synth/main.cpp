@@ -170,9 +170,12 @@ int main(int argc, char** argv) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "cca-synth: wrote " << options.trajectory.frames << " frames (" << ms / options.trajectory.frames
               << " ms each) to " << video.string() << ", init.json, truth.csv";
-    if (options.several_faces())
-      std::cout << ", init_0.json.." << "init_" << options.faces - 1 << ".json (" << options.faces << " faces, scenario "
+    if (options.several_faces()) {
+      std::cout << ", init_0.json";
+      if (options.faces > 1) std::cout << "..init_" << options.faces - 1 << ".json";
+      std::cout << " (" << options.faces << (options.faces == 1 ? " face" : " faces") << ", scenario "
                 << face::synth::scenario_name(options.resolved_scenario()) << ")";
+    }
     std::cout << "\n";
     return 0;
   };
