@@ -122,7 +122,14 @@ TEST(SyntheticSequence, WritesLosslessVideoAndContractFiles) {
 
   const auto rows = read_track_csv(options.out_dir / "truth.csv");
   ASSERT_EQ(rows.size(), 6u);
+  // One face: the columns it always had, none of the several-face ones.
+  std::ifstream truth(options.out_dir / "truth.csv");
+  std::string header;
+  std::getline(truth, header);
+  EXPECT_NE(header.find(",y_112,occluded,occluded_fraction"), std::string::npos) << header;
   for (const TrackRow& row : rows) {
+    EXPECT_EQ(row.face_id, 0);               // TrackRow's defaults without the columns
+    EXPECT_EQ(row.visible_fraction, 1.0f);
     EXPECT_TRUE(row.success);
     EXPECT_EQ(row.confidence, 1.0f);
     EXPECT_NEAR(row.timestamp, row.frame / 25.0, 1e-9);
