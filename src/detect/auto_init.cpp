@@ -4,6 +4,7 @@
 #include "io/video.h"
 #include "model/face_geometry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -92,6 +93,49 @@ std::optional<AutoInit> AutoInitializer::fit(const cv::Mat& frame, FaceDetection
   out.fit_ms = milliseconds_since(fit_start);
   out.detection = std::move(detection);
   out.detector = detector_->name();
+  return out;
+}
+
+std::vector<AutoInit> AutoInitializer::initialize_sequence_all(std::span<const cv::Mat> frames,
+                                                              const LandmarkSequenceFitOptions& options) {
+  if (frames.empty()) throw std::invalid_argument("initialize_sequence_all needs at least one frame");
+  std::vector<AutoInit> faces = initialize_all(frames[0]);
+  std::sort(faces.begin(), faces.end(), [](const AutoInit& a, const AutoInit& b) { return a.detection.box.x < b.detection.box.x; });
+  if (frames.size() == 1 || faces.empty() || !faces[0].detection.landmarks68) return faces;
+  auto centre = [](const cv::Rect& r) { return (cv::Point2f(r.tl()) + cv::Point2f(r.br())) * 0.5f; };
+  std::vector<std::vector<std::optional<std::vector<Eigen::Vector2f>>>> landmarks(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    landmarks[f].resize(frames.size());
+    landmarks[f][0] = faces[f].detection.landmarks68;
+  }
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    std::vector<AutoInit> found = initialize_all(frames[k]);
+    std::vector<bool> taken(found.size(), false);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const cv::Rect& box = faces[f].detection.box;
+      int best = -1;
+      float nearest = 0.5f * static_cast<float>(box.width);
+      for (std::size_t d = 0; d < found.size(); ++d) {
+        const float r = static_cast<float>(cv::norm(centre(found[d].detection.box) - centre(box)));
+        if (!taken[d] && r <= nearest) nearest = r, best = static_cast<int>(d);
+      }
+      if (best < 0) continue;
+      taken[static_cast<std::size_t>(best)] = true;
+      landmarks[f][k] = found[static_cast<std::size_t>(best)].detection.landmarks68;
+    }
+  }
+  std::vector<AutoInit> out;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    try {
+      faces[f].face = fit_landmark_sequence(landmarks[f], *model_, Camera::default_for(frames[0].cols, frames[0].rows),
+                                            frames[0].size(), options)
+                          .face;
+      out.push_back(std::move(faces[f]));
+    } catch (const std::invalid_argument& e) {
+      why_not_ = std::string(detector_->name()) + "'s landmarks of a face over " + std::to_string(frames.size()) +
+                 " frames cannot be fitted together: " + e.what();
+    }
+  }
   return out;
 }
 

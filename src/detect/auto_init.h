@@ -68,6 +68,12 @@ class AutoInitializer {
   // initialize(frames[0]). The camera is the contract's default for the frame.
   std::optional<AutoInit> initialize_sequence(std::span<const cv::Mat> frames,
                                               const LandmarkSequenceFitOptions& options = {});
+  // Every face in frames[0] (initialize_all), each with its shape fitted to
+  // its own landmarks over all of `frames`: a later frame's face is the one
+  // whose box centre lies nearest (within half a box width) to the face's
+  // box in frames[0], each taken once. Faces left to right.
+  std::vector<AutoInit> initialize_sequence_all(std::span<const cv::Mat> frames,
+                                                const LandmarkSequenceFitOptions& options = {});
   // Frames of the last initialize_sequence that were used.
   int frames_used() const { return frames_used_; }
 

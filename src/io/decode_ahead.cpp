@@ -25,8 +25,10 @@ void DecodeSignal::wait(std::uint64_t seen, std::chrono::milliseconds at_most) c
   changed_.wait_for(lock, at_most, [&] { return count_ != seen; });
 }
 
-DecodeAhead::DecodeAhead(std::unique_ptr<FrameSource> source, int depth, bool keep_colour, DecodeSignal* signal)
-    : source_(std::move(source)), depth_(static_cast<std::size_t>(depth)), keep_colour_(keep_colour), signal_(signal) {
+DecodeAhead::DecodeAhead(std::unique_ptr<FrameSource> source, int depth, bool keep_colour, DecodeSignal* signal,
+                         std::optional<bool> keep_up)
+    : source_(std::move(source)), depth_(static_cast<std::size_t>(depth)), keep_colour_(keep_colour),
+      keep_up_(source_ && keep_up.value_or(source_->live())), signal_(signal) {
   if (!source_) throw std::invalid_argument("DecodeAhead needs a source");
   if (depth < 1) throw std::invalid_argument("DecodeAhead needs a queue of at least 1 frame");
   thread_ = std::thread([this] { decode(); });
@@ -56,7 +58,6 @@ bool DecodeAhead::finished() const {
 }
 
 void DecodeAhead::decode() {
-  const bool live = source_->live();
   for (int index = 0;; ++index) {
     DecodedFrame frame;
     frame.index = index;
@@ -72,7 +73,7 @@ void DecodeAhead::decode() {
       break;
     }
     std::unique_lock lock(mutex_);
-    if (live) {
+    if (keep_up_) {
       // The oldest frame still waiting gives way (a marker stays in its place).
       std::size_t waiting = 0;
       for (const DecodedFrame& f : queue_) waiting += !f.dropped;

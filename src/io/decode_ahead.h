@@ -4,10 +4,12 @@
 // sources, each decodes on its own core while the tracker works, and the
 // tracker takes whatever frames are ready (DecodeSignal says when one is).
 //
-// The queue is bounded. A file's decoder waits when it is full; a live
-// source cannot wait (the camera goes on), so the oldest waiting frame is
-// dropped instead, and stays in the queue as a marker so the caller can
-// report the frame it could not track in time.
+// The queue is bounded. A file's decoder waits when it is full. A live
+// source cannot wait (the camera goes on): to keep up, the oldest waiting
+// frame is dropped instead, and stays in the queue as a marker so the caller
+// can report the frame it could not track in time. A caller that wants
+// every frame of a live source however late (a recording of a stream) says
+// so, and then the source waits like a file.
 
 #include "io/frame_source.h"
 
@@ -20,6 +22,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace face {
@@ -50,8 +53,11 @@ struct DecodedFrame {
 class DecodeAhead {
  public:
   // Starts decoding at once. `depth` frames at most wait in the queue;
-  // `keep_colour` keeps each frame's BGR image too (for overlays).
-  DecodeAhead(std::unique_ptr<FrameSource> source, int depth, bool keep_colour, DecodeSignal* signal = nullptr);
+  // `keep_colour` keeps each frame's BGR image too (for overlays);
+  // `keep_up`: drop the oldest frames when the queue is full (default: for
+  // live sources).
+  DecodeAhead(std::unique_ptr<FrameSource> source, int depth, bool keep_colour, DecodeSignal* signal = nullptr,
+              std::optional<bool> keep_up = std::nullopt);
   ~DecodeAhead();  // stops the decoder and joins it
   DecodeAhead(const DecodeAhead&) = delete;
   DecodeAhead& operator=(const DecodeAhead&) = delete;
@@ -69,6 +75,8 @@ class DecodeAhead {
   // only meaningful after the end.
   const FrameSource& source() const { return *source_; }
   int dropped() const;
+  // Whether it drops frames to keep up (see the constructor).
+  bool keeps_up() const { return keep_up_; }
   // The decoder has stopped (end, error or stop()); frames may still be queued.
   bool finished() const;
 
@@ -78,6 +86,7 @@ class DecodeAhead {
   std::unique_ptr<FrameSource> source_;
   const std::size_t depth_;
   const bool keep_colour_;
+  const bool keep_up_;
   DecodeSignal* signal_;
   mutable std::mutex mutex_;
   std::condition_variable room_, arrived_;

@@ -21,3 +21,10 @@ if(TARGET cca-landmarks AND TARGET cca-synth)
     CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
   add_dependencies(detect_landmarks_cli_test cca-landmarks cca-synth)
 endif()
+# cca-track --max-faces on cca-synth's two- and three-face sequences.
+if(TARGET cca-track AND TARGET cca-synth)
+  cca_add_test(detect_multi_face_cli_test SOURCES multi_face_cli_test.cpp LIBS facedetect detect_test_support)
+  target_compile_definitions(detect_multi_face_cli_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
+    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+  add_dependencies(detect_multi_face_cli_test cca-track cca-synth)
+endif()

@@ -45,3 +45,11 @@ CCA_BUILD_DIR='${CMAKE_BINARY_DIR}' '${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh'
 --frames 2 --skip-tests --no-build --out \"$out\" && test -s \"$out\"/bench-*.json && test -s \"$out\"/throughput-*.png")
   set_tests_properties(gpu_bench_script_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endif()
+# Image folders and patterns, a video served over TCP, JSON lines while it
+# plays, and one broken input among three.
+if(TARGET cca-track AND TARGET cca-synth)
+  cca_add_test(cca_track_sources_test SOURCES cca_track_sources_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
+  target_compile_definitions(cca_track_sources_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
+    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
+  add_dependencies(cca_track_sources_test cca-track cca-synth)
+endif()

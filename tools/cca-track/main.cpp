@@ -1,5 +1,7 @@
-// cca-track VIDEO... --init INIT.json... --out TRACK.csv...: the paper's
-// tracker on one or more videos, advanced together on one backend.
+// cca-track VIDEO... --init INIT.json|auto --out TRACK.csv...|-: the paper's
+// tracker on one or more inputs (video files, cameras, network streams,
+// image folders), one or several faces each, all advanced together on one
+// backend. The work is in video_job (one input) and track_loop (the batches).
 #include "api/backend_choice.h"
 #include "cca/options.h"
 #include "device_list.h"
@@ -7,26 +9,28 @@
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
 #include "common/tool_main.h"
-#include "io/atomic_file.h"
-#include "io/init_json.h"
-#include "io/track_csv.h"
-#include "io/video.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
-#include "synth/overlay.h"
+#include "stop_request.h"
 #include "track/init_fit.h"
 #include "track/multi_tracker.h"
 #include "track/photometric_backend.h"
+#include "track_loop.h"
+#include "video_job.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
-#include <array>
 #include <optional>
 
 namespace {
 
 struct Arguments {
   std::vector<std::string> videos, inits, outs, overlays;
+  std::vector<int> cameras;       // --camera N: the same as the input camera:N
+  face::RosterOptions roster;     // --max-faces and how faces are found, lost and ended
+  double images_fps = 25.0;
+  std::optional<bool> keep_up;    // --keep-up / --no-keep-up (default: live sources keep up)
   std::string model, backend = "auto", device;
   std::string detector = "auto";  // for --init auto and --relocate
   int init_frames = 25;           // --init auto fits the landmarks of this many first frames
@@ -54,174 +58,96 @@ std::unique_ptr<face::TrackingBackend> make_backend(const Arguments& args, const
   return std::make_unique<face::PhotometricCpuBackend>(std::move(layouts), model, photometric);
 }
 
-// One video being tracked: its reader, outputs and the frames in flight
-// (the one being tracked and the one decoded meanwhile).
-struct Stream {
-  std::string name;
-  std::unique_ptr<face::VideoReader> video;
-  std::unique_ptr<face::AtomicTextFile> csv;
-  std::unique_ptr<face::AtomicVideoWriter> overlay;
-  cv::Mat frame;  // the latest tracked frame (frame 0 at first)
-  std::array<cv::Mat, 2> bgr;
-  bool ended = false;
-  int frames = 0;
-  int lost = 0;  // frames with success = 0
-  int relocated = 0, retrained = 0;
-};
-
-face::TrackRow row_of(int frame, double fps, const face::TrackedFrame& t, const face::MultiTracker& tracker, int s) {
-  face::TrackRow row;
-  row.frame = frame;
-  row.timestamp = frame / fps;
-  row.success = t.success;
-  row.confidence = t.confidence;
-  row.state = t.state;
-  tracker.geometry(s).vertices_in_image(t.state, tracker.camera(s), row.vertices_in_image);
-  return row;
-}
-
 void check_counts(const Arguments& args) {
   const size_t n = args.videos.size();
+  if (n == 0) throw std::runtime_error("give a VIDEO (file, image folder or pattern, stream URL) or --camera N");
   if (args.inits.size() != n && args.inits.size() != 1)
-    throw std::runtime_error("give one --init for every video (" + std::to_string(n) + ") or one for all");
-  if (args.outs.size() != n) throw std::runtime_error("give one --out for every video (" + std::to_string(n) + ")");
+    throw std::runtime_error("give one --init for every input (" + std::to_string(n) + ") or one for all");
   if (!args.overlays.empty() && args.overlays.size() != n)
-    throw std::runtime_error("give one --overlay for every video, or none");
+    throw std::runtime_error("give one --overlay for every input, or none");
+  if (args.outs.size() == 1 && args.outs[0] == "-") return;
+  if (args.outs.size() != n)
+    throw std::runtime_error("give one --out for every input (" + std::to_string(n) + "), or --out - for JSON lines");
+  for (const std::string& out : args.outs)
+    if (out == "-") throw std::runtime_error("--out - (JSON lines on standard output) stands alone, for every input");
 }
 
 int run(Arguments& args) {
+  for (int camera : args.cameras) args.videos.push_back("camera:" + std::to_string(camera));
   check_counts(args);
+  args.roster.Check();
   args.tracker.photometric.augment_basis = face::parse_photometric_basis(args.photometric_augment);
   args.tracker.photometric.normalize = face::parse_photometric_basis(args.photometric_normalize);
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
-  std::vector<Stream> streams(args.videos.size());
-  std::vector<face::InitialFace> inits;
   face::tools::InitialFaces initial_faces(model, args.detector, "cca-track");
   initial_faces.set_auto_frames(args.init_frames);
   for (float& sigma : args.init_fit.animation_sigma) sigma *= args.init_animation_sigma_scale;
   initial_faces.set_auto_fit(args.init_fit);
-  for (size_t s = 0; s < streams.size(); ++s) {
-    Stream& st = streams[s];
-    st.name = args.videos[s];
-    st.video = std::make_unique<face::VideoReader>(args.videos[s]);
-    if (!st.video->read(st.frame)) throw std::runtime_error("video '" + st.name + "' has no frame");
-    const std::string& init = args.inits.size() == 1 ? args.inits[0] : args.inits[s];
-    std::vector<cv::Mat> first{st.frame};
-    if (init == "auto") {  // the first frames, for a shape fitted over several
-      face::VideoReader again(st.name);
-      for (cv::Mat f; again.read(f) && static_cast<int>(first.size()) <= initial_faces.auto_frames();)
-        if (again.frames_read() > 1) first.push_back(f.clone());
-    }
-    inits.push_back(initial_faces.resolve(init, first, st.name));
-    // Outputs are opened before training so that an unwritable path fails fast.
-    st.csv = std::make_unique<face::AtomicTextFile>(args.outs[s]);
-    st.csv->stream() << face::track_csv_header(model.vertex_count()) << "\n";
-    if (!args.overlays.empty())
-      st.overlay = std::make_unique<face::AtomicVideoWriter>(args.overlays[s], st.video->fps(), st.frame.size(),
-                                                             face::VideoCodec::kH264);
+
+  const bool json_lines = args.outs.size() == 1 && args.outs[0] == "-";
+  face::DecodeSignal signal;
+  face::tools::JobContext context{model, nullptr, initial_faces, signal, json_lines ? &std::cout : nullptr};
+  std::vector<std::unique_ptr<face::tools::VideoJob>> jobs;
+  for (size_t v = 0; v < args.videos.size(); ++v) {
+    face::tools::JobSettings settings;
+    settings.init = args.inits.size() == 1 ? args.inits[0] : args.inits[v];
+    if (!json_lines) settings.csv_path = args.outs[v];
+    if (!args.overlays.empty()) settings.overlay_path = args.overlays[v];
+    settings.max_frames = args.max_frames;
+    settings.roster = args.roster;
+    settings.source.images_fps = args.images_fps;
+    settings.keep_up = args.keep_up;
+    jobs.push_back(std::make_unique<face::tools::VideoJob>(args.videos[v], settings, context));
   }
+  // With one input (or none usable) a bad input is the run's one error line.
+  auto none_left = [&] { return std::none_of(jobs.begin(), jobs.end(), [](const auto& job) { return job->running(); }); };
+  for (const auto& job : jobs) job->find_start();
+  if (none_left()) throw std::runtime_error(jobs.front()->failure());
 
   face::TrackerOptions options = args.tracker;
   options.regression.solver = cca::parse_regression_solver(args.regression_solver.c_str());
   const face::BackendLog log = [](std::string_view line) { std::cerr << "cca-track: " << line << "\n"; };
   face::MultiTracker tracker(options, make_backend(args, model, layouts, log), layouts);
-  for (size_t s = 0; s < streams.size(); ++s) {
-    const face::FaceGeometry geometry(model, inits[s].shape_units);
-    tracker.add_stream(geometry, inits[s].camera, inits[s].state, face::to_grey(streams[s].frame));
-  }
+  context.tracker = &tracker;
+  // A live source runs until it ends or the user stops it; then every output
+  // keeps the rows so far.
+  std::optional<face::tools::StopRequest> stop;
+  if (std::any_of(jobs.begin(), jobs.end(), [](const auto& job) { return job->live(); })) stop.emplace();
+
   if (args.relocate)
-    tracker.set_relocator([&](int s, const cv::Mat& grey) { return initial_faces.relocate(grey, inits[s]); });
+    tracker.set_relocator([&](int s, const cv::Mat& grey) -> std::optional<face::State> {
+      for (const auto& job : jobs)
+        if (job->owns(s)) return job->relocate(s, grey);
+      return std::nullopt;
+    });
+  for (const auto& job : jobs) job->start();
+  if (none_left()) throw std::runtime_error(jobs.front()->failure());
   std::cerr << "cca-track: backend " << tracker.backend().name() << ", variant " << args.tracker.variant << ", "
-            << streams.size() << (streams.size() == 1 ? " stream" : " streams") << ", trained in "
-            << static_cast<int>(tracker.training_seconds(0) * 1000) << " ms";
-  if (streams.size() == 1 && inits[0].fit_rms_px > 0) std::cerr << ", initial fit rms " << inits[0].fit_rms_px << " px";
-  std::cerr << "\n";
+            << jobs.size() << (jobs.size() == 1 ? " input, " : " inputs, ") << tracker.stream_count()
+            << (tracker.stream_count() == 1 ? " face" : " faces") << " at the start\n";
 
   std::optional<face::tools::RunProfile> profile;
   if (!args.profile_json.empty()) profile.emplace(args.profile_json, "cca-track", tracker.backend());
-
-  auto emit = [&](size_t s, const face::TrackedFrame& t) {
-    Stream& st = streams[s];
-    const face::TrackRow row = row_of(st.frames, st.video->fps(), t, tracker, static_cast<int>(s));
-    face::write_track_row(st.csv->stream(), row);
-    st.lost += !t.success;
-    st.relocated += t.relocated;
-    st.retrained += t.retrained;
-    if (st.overlay) {
-      face::synth::draw_tracked_mesh(st.frame, row, model.triangles);
-      st.overlay->write(st.frame);
-    }
-    ++st.frames;
-  };
-  for (size_t s = 0; s < streams.size(); ++s) {
-    face::TrackedFrame first;
-    first.state = tracker.state(static_cast<int>(s));
-    emit(s, first);
-  }
-
-  const int total = args.max_frames > 0 ? args.max_frames : streams[0].video->frame_count_hint();
+  int total = 0;
+  for (const auto& job : jobs) total += std::max(0, job->frame_count_hint());
   face::tools::Progress progress("cca-track", total);
-  // Frame `index` of every stream into the tracker's frame buffers (and its
-  // BGR image into slot `slot` for the overlay); which streams still had one.
-  std::array<std::vector<cv::Mat>, 2> greys{std::vector<cv::Mat>(streams.size()), std::vector<cv::Mat>(streams.size())};
-  std::array<std::vector<bool>, 2> live{std::vector<bool>(streams.size()), std::vector<bool>(streams.size())};
-  auto decode = [&](int index, int slot) {
-    bool any = false;
-    for (size_t s = 0; s < streams.size(); ++s) {
-      Stream& st = streams[s];
-      cv::Mat& grey = greys[slot][s] = tracker.frame_buffer(static_cast<int>(s), st.frame.size());
-      if (args.max_frames > 0 && index >= args.max_frames) st.ended = true;
-      if (!st.ended && !st.video->read(st.bgr[slot])) st.ended = true;
-      live[slot][s] = !st.ended;
-      if (st.ended) {
-        // A stream that has ended keeps its last frame so the others go on
-        // (the other buffer holds it); its rows stop.
-        const cv::Mat& last = greys[1 - slot][s];
-        if (last.empty()) face::to_grey(st.frame, grey);
-        else last.copyTo(grey);
-        continue;
-      }
-      face::to_grey(st.bgr[slot], grey);
-      any = true;
-    }
-    return any;
-  };
-  // While the device tracks one frame of every stream, the next is decoded.
-  int slot = 0;
-  bool more = decode(1, slot);
-  for (int index = 1; more; ++index) {
-    tracker.submit(greys[slot]);
-    more = decode(index + 1, 1 - slot);
-    const std::vector<face::TrackedFrame> results = tracker.collect();
+  face::tools::track_all(jobs, tracker, signal, [&](int done) {
     if (profile) profile->frame_done();
-    for (size_t s = 0; s < streams.size(); ++s) {
-      if (!live[slot][s]) continue;
-      streams[s].frame = streams[s].bgr[slot];
-      emit(s, results[s]);
-    }
-    progress.update(index + 1);
-    slot = 1 - slot;
-  }
+    progress.update(done);
+  });
   progress.finish();
-  if (profile) profile->finish(static_cast<int>(streams.size()));
-  for (Stream& st : streams) {
-    if (st.overlay) st.overlay->commit();
-    st.csv->commit();
-    std::cerr << "cca-track: " << st.frames << " frames of " << st.name << " written, " << st.lost << " lost, " << st.relocated
-              << " restarted from the detector, " << st.retrained << " retrained\n";
+  if (face::tools::StopRequest::requested()) std::cerr << "cca-track: stopped; writing what was tracked\n";
+  if (profile) profile->finish(tracker.stream_count());
+  // Exit 2: some input failed or ended short, and the others' outputs were
+  // written; 1 (also from main on any error): nothing was.
+  int failed = 0, written = 0;
+  for (const auto& job : jobs) {
+    failed += !job->close("cca-track");
+    written += job->frames_done() > 0;
   }
-  // A damaged video keeps the rows of the frames before the damage (they are
-  // good), but the run is not a success: exit 2 tells "short CSV written"
-  // from 1, "nothing written".
-  int status = 0;
-  for (size_t s = 0; s < streams.size(); ++s)
-    if (streams[s].video->ended_early()) {
-      std::cerr << "cca-track: error: " << streams[s].video->early_end_message() << "; the " << streams[s].frames
-                << " frames before it are in " << args.outs[s] << "\n";
-      status = 2;
-    }
-  return status;
+  if (written == 0) return 1;
+  return failed > 0 ? 2 : 0;
 }
 
 }  // namespace
@@ -229,11 +155,32 @@ int run(Arguments& args) {
 int main(int argc, char** argv) {
   Arguments args;
   CLI::App app{"Tracks 3-D head pose and 9 facial animation units through videos with the linear CCA tracker of "
-               "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several videos are "
-               "tracked together (one --init, or one per video; one --out per video). Formats: see docs/CONTRACT.md."};
-  app.add_option("VIDEO", args.videos, "the video(s) to track")->required();
+               "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several inputs are "
+               "tracked together (one --init, or one per input; one --out per input, or --out - for JSON lines on "
+               "standard output), each with up to --max-faces faces. Formats: see docs/CONTRACT.md."};
+  app.add_option("VIDEO", args.videos,
+                 "what to track: video files, image folders, file patterns (frames/%06d.png), cameras "
+                 "(/dev/videoN, camera:N) or network streams (rtsp://, http://, tcp://, udp:// URLs)");
+  app.add_option("--camera", args.cameras, "also track camera N (the same as the input camera:N)");
+  app.add_option("--max-faces", args.roster.max_faces,
+                 "faces tracked per input: every face the detector finds becomes a stream with its own face_id")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--detect-every", args.roster.detect_every,
+                 "with --max-faces > 1: frames between searches for new faces (and faces that come back)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--forget-after", args.roster.forget_after,
+                 "with --max-faces > 1: lost frames before a face is ended (its rows stop; its id is kept if it "
+                 "comes back near where it left)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_flag_function(
+      "--keep-up,!--no-keep-up", [&](std::int64_t count) { args.keep_up = count > 0; },
+      "live sources: drop the frames the tracker cannot keep up with (and report them untracked) rather than "
+      "fall behind; --no-keep-up tracks every frame however late (default: keep up with cameras and streams)");
+  app.add_option("--images-fps", args.images_fps, "frame rate given to image folders and patterns (timestamps)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points), "
-                                       "or auto: detect the face in frame 0 and fit the model to it")
+                                       "or auto: detect the face in frame 0 and fit the model to it (with "
+                                       "--max-faces > 1: every face, in frame 0 and later)")
       ->required();
   app.add_option("--detector", args.detector, "face detector for --init auto: dlib (68 landmarks), haar (box only), "
                                               "or auto (dlib when built in and installed)")
@@ -256,7 +203,10 @@ int main(int argc, char** argv) {
   app.add_option("--init-animation-sigma-scale", args.init_animation_sigma_scale,
                  "--init auto: scales every animation unit's prior spread around neutral")
       ->capture_default_str();
-  app.add_option("--out", args.outs, "TRACK.csv to write per video (written whole or not at all)")->required();
+  app.add_option("--out", args.outs,
+                 "TRACK.csv to write per input (written whole at the end, or not at all), or - for JSON lines on "
+                 "standard output, one per face and frame as soon as it is tracked")
+      ->required();
   app.add_option("--overlay", args.overlays, "also write each video with the mesh drawn on it");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 stabilized face images (paper section 4)")
       ->capture_default_str()->check(CLI::IsMember({1, 2, 3}));
@@ -291,6 +241,6 @@ int main(int argc, char** argv) {
                  "project it out of the loss test's residual only (none, gain, gradient, regions); CPU prototype")
       ->capture_default_str();
   face::tools::add_profile_option(app, args.profile_json);
-  app.add_option("--frames", args.max_frames, "track at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", args.max_frames, "track at most this many frames of each input (0: all)")->check(CLI::NonNegativeNumber);
   CCA_TOOL_MAIN(app, argc, argv, "cca-track", [&] { return run(args); });
 }

@@ -35,6 +35,7 @@ class InitialFaces {
   int auto_frames() const { return auto_frames_; }
   // The priors of that fit (checked here).
   void set_auto_fit(const LandmarkSequenceFitOptions& options);
+  const LandmarkSequenceFitOptions& auto_fit() const { return auto_fit_; }
 
   // The state at which `grey` shows the face of a person with `known`'s camera
   // and shape units, or nothing when no face is found there.

@@ -1,0 +1,135 @@
+#pragma once
+// One input of cca-track (a video, camera, stream or image folder) and
+// everything that is its own: the decoder running ahead on its thread, the
+// faces found in it (each a stream of the shared MultiTracker, with an id
+// that lasts), and its outputs. The tracking loop (track_loop.h) asks each
+// job for the streams it has a frame for, tracks them all in one batch, and
+// hands the results back.
+//
+// A job that fails (the source cannot be opened, breaks mid-way, has no
+// face) ends alone: the others go on.
+
+#include "common/initial_face.h"
+#include "detect/face_roster.h"
+#include "io/atomic_file.h"
+#include "io/decode_ahead.h"
+#include "io/track_csv.h"
+#include "io/video.h"
+#include "track/multi_tracker.h"
+
+#include <deque>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace face::tools {
+
+struct JobSettings {
+  std::string init;              // INIT.json, or auto
+  std::string csv_path;          // TRACK.csv to write whole at the end, or empty
+  std::string overlay_path;      // the video with the meshes drawn, or empty
+  int max_frames = 0;            // 0: all
+  int decode_ahead = 4;          // frames decoded ahead of the tracker
+  std::optional<bool> keep_up;   // drop frames the tracker cannot keep up with (default: live sources)
+  RosterOptions roster;          // max_faces 1: one face, never ended
+  SourceOptions source;
+};
+
+// What every job shares: the model, the tracker (made once the inputs are
+// open and their starts found, so that bad input fails first), the detector
+// and fit, and the JSON lines output.
+struct JobContext {
+  const CandideModel& model;
+  MultiTracker* tracker = nullptr;
+  InitialFaces& initial_faces;
+  DecodeSignal& signal;
+  std::ostream* json_lines = nullptr;  // standard output for --out -, or none
+};
+
+class VideoJob {
+ public:
+  // Opens the source and starts decoding; a source that cannot be opened
+  // makes a failed job (failure() says why), not an exception. Outputs are
+  // opened here, so an unwritable path fails the whole run before training.
+  VideoJob(std::string spec, JobSettings settings, const JobContext& context);
+
+  // Finds the first faces (frame 0; for --init auto fitted over the first
+  // frames); a failure ends the job. Needs no tracker yet.
+  void find_start();
+  // Adds their streams to context.tracker and writes frame 0's rows.
+  void start();
+
+  // Takes its next frame from the decoder if it has none waiting; false when
+  // there is none yet. Frames a live source dropped are written as untracked.
+  bool has_frame();
+  // The streams to track on the waiting frame (after looking for new faces
+  // on it); empty with `waits` set when a face's model is still training
+  // and this source can wait for it (files).
+  std::vector<StreamFrame> streams_to_track(bool& waits);
+  // The results for the streams it listed, in order; writes the frame's rows.
+  void finish_frame(std::span<const TrackedFrame> results);
+  // A stream of this job that is not ready (to wait for when nothing else can go).
+  std::optional<int> training_stream() const;
+
+  // The face of tracker stream `stream` relocated in `grey`, or nothing.
+  std::optional<State> relocate(int stream, const cv::Mat& grey);
+  bool owns(int stream) const;
+
+  bool running() const { return status_ == Status::kRunning; }
+  // Ends the job with `why` (its rows so far are kept).
+  void fail(const std::string& why);
+  bool live() const;
+  // Frames that cannot be tracked in time are reported, not waited for.
+  bool keeps_up() const;
+  // Ends the job: writes its CSV and overlay (the rows so far), reports.
+  // Returns false when the job failed or its source ended short.
+  bool close(const std::string& tool);
+  const std::string& failure() const { return failure_; }
+  const std::string& name() const { return spec_; }
+  int frame_count_hint() const;
+  int frames_done() const { return frames_; }
+
+ private:
+  enum class Status { kRunning, kEnded, kFailed };
+  struct Face {
+    int id = 0;
+    int stream = -1;
+    InitialFace init;  // camera and shape units
+    int first_frame = 0;  // where it was found: its row there is the start, not tracked
+    bool ended = false;
+  };
+
+  // The faces of frame 0 for --init auto with several faces, each fitted over `first` frames.
+  void find_start_faces(std::span<const cv::Mat> first);
+  void add_face(const InitialFace& init, const cv::Mat& grey);
+  // New faces, and ended ones coming back, on the waiting frame.
+  void search(const cv::Mat& grey);
+  const std::vector<FaceDetection>& detections(const cv::Mat& grey);
+  void write_rows(std::vector<TrackRow>& rows);
+  TrackRow row_of(const Face& face, const TrackedFrame& t) const;
+  static cv::Rect2f box_of(const TrackRow& row);
+
+  std::string spec_;
+  JobSettings settings_;
+  const JobContext& context_;
+  Status status_ = Status::kRunning;
+  std::string failure_;
+  std::unique_ptr<DecodeAhead> decoder_;
+  std::deque<DecodedFrame> backlog_;  // frames read for the start, tracked first
+  std::vector<InitialFace> start_faces_;  // found by find_start(), added by start()
+  std::optional<DecodedFrame> frame_;  // the frame being tracked
+  std::vector<int> listed_;            // face ids of the streams listed for it, in order
+  std::vector<Face> faces_;            // indexed by id
+  FaceRoster roster_;
+  // The detector's faces in the frame being tracked (detected once per frame).
+  int detected_frame_ = -1, searched_frame_ = -1;
+  std::vector<FaceDetection> detections_;
+  std::unique_ptr<AtomicTextFile> csv_;
+  std::unique_ptr<AtomicVideoWriter> overlay_;
+  int frames_ = 0;  // frames done (rows written for them)
+  int lost_ = 0, relocated_ = 0, retrained_ = 0, dropped_ = 0;
+};
+
+}  // namespace face::tools
