@@ -38,9 +38,15 @@ set_target_properties(cca_tracker_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${package_dir}
   INSTALL_RPATH "$ORIGIN/${module_to_libdir}")
-configure_file(cca_tracker/__init__.py ${package_dir}/__init__.py COPYONLY)
+# The package's Python files: the module's face, and the Dask front end
+# (python3 -m cca_tracker.distributed) with the task its workers run.
+set(package_sources __init__.py distributed.py video_task.py)
+foreach(source ${package_sources})
+  configure_file(cca_tracker/${source} ${package_dir}/${source} COPYONLY)
+endforeach()
 
 if(CCA_INSTALL)
   install(TARGETS cca_tracker_python LIBRARY DESTINATION ${CCA_PYTHON_INSTALL_DIR}/cca_tracker COMPONENT python)
-  install(FILES cca_tracker/__init__.py DESTINATION ${CCA_PYTHON_INSTALL_DIR}/cca_tracker COMPONENT python)
+  list(TRANSFORM package_sources PREPEND cca_tracker/)
+  install(FILES ${package_sources} DESTINATION ${CCA_PYTHON_INSTALL_DIR}/cca_tracker COMPONENT python)
 endif()

@@ -222,26 +222,64 @@ class PyTracker {
   std::mutex mutex_;
 };
 
-Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
-                  const std::string& device, const std::string& detector, bool relocate, int max_frames, int variant,
-                  const py::object& log) {
+// A whole file through the library's track_video, the GIL released meanwhile.
+cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object& init, const std::string& backend,
+                                        const py::object& model, const std::string& device,
+                                        const std::string& detector, bool relocate, int max_frames, int variant,
+                                        const py::object& log) {
   const std::string video = path_of(path);
   const cca_tracker::Start start = start_of(init);
   const cca_tracker::Model loaded = model_of(model);
   const cca_tracker::Options options = with_log(
       {.backend = backend, .device = device, .detector = detector, .relocate = relocate, .variant = variant, .log = nullptr},
       log);
-  cca_tracker::VideoTrack result;
-  {
-    py::gil_scoped_release unlocked;
-    result = cca_tracker::track_video(video, start, loaded, options, max_frames);
-  }
+  py::gil_scoped_release unlocked;
+  return cca_tracker::track_video(video, start, loaded, options, max_frames);
+}
+
+Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
+                  const std::string& device, const std::string& detector, bool relocate, int max_frames, int variant,
+                  const py::object& log) {
+  const cca_tracker::VideoTrack result =
+      run_track_video(path, init, backend, model, device, detector, relocate, max_frames, variant, log);
   Track t = track_of(result.frames);
   t.fps = result.fps;
   t.backend = result.backend;
   t.ended_early = result.ended_early;
   t.end_message = result.end_message;
   return t;
+}
+
+// A video's TRACK.csv as cca-track writes it (the library's writer), and what
+// a summary of the run needs; no per-frame arrays.
+struct VideoCsv {
+  py::bytes text;
+  int frames = 0, lost = 0;
+  double fps = 0;
+  std::string backend;
+  bool ended_early = false;
+  std::string end_message;
+};
+
+VideoCsv track_video_csv(const py::object& path, const py::object& init, const std::string& backend,
+                         const py::object& model, const std::string& device, const std::string& detector,
+                         bool relocate, int max_frames, int variant, const py::object& log) {
+  const cca_tracker::VideoTrack result =
+      run_track_video(path, init, backend, model, device, detector, relocate, max_frames, variant, log);
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cca_tracker::track_csv(result);
+  }
+  VideoCsv out;
+  out.text = py::bytes(text);
+  out.frames = static_cast<int>(result.frames.size());
+  for (const cca_tracker::FrameResult& r : result.frames) out.lost += !r.success;
+  out.fps = result.fps;
+  out.backend = result.backend;
+  out.ended_early = result.ended_early;
+  out.end_message = result.end_message;
+  return out;
 }
 
 py::tuple names_of(const auto& names) {
@@ -328,10 +366,28 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("stream_count", &PyTracker::stream_count)
       .def_property_readonly("backend", &PyTracker::backend);
 
+  py::class_<VideoCsv>(m, "VideoCsv", "A video's TRACK.csv (track_video_csv) and its counts.")
+      .def_readonly("text", &VideoCsv::text, "the TRACK.csv file's bytes, exactly as cca-track writes them")
+      .def_readonly("frames", &VideoCsv::frames, "rows (frames tracked, frame 0 included)")
+      .def_readonly("lost", &VideoCsv::lost, "rows with success 0")
+      .def_readonly("fps", &VideoCsv::fps)
+      .def_readonly("backend", &VideoCsv::backend)
+      .def_readonly("ended_early", &VideoCsv::ended_early,
+                    "the video ended short of the frame count its header announces (truncated or damaged)")
+      .def_readonly("end_message", &VideoCsv::end_message)
+      .def("__repr__", [](const VideoCsv& c) {
+        return "<cca_tracker.VideoCsv of " + std::to_string(c.frames) + " rows on " + c.backend + ">";
+      });
+
   m.def("track_video", &track_video, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
         py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0,
         "variant"_a = 3, "log"_a = py::none(),
         "Tracks a video file (as cca-track does): init is 'auto' (detect the face in frame 0), an INIT.json path, "
         "or its content as a dict; backend cpu, vulkan or auto; model a path, a Model, or None (the locator). "
         "Returns a Track with one row per frame.");
+  m.def("track_video_csv", &track_video_csv, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
+        py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0,
+        "variant"_a = 3, "log"_a = py::none(),
+        "track_video's run written as TRACK.csv (docs/CONTRACT.md) by the library's writer: the same bytes as "
+        "cca-track's --out for that video and init. Returns a VideoCsv (text as bytes, frames, lost, fps, ...).");
 }

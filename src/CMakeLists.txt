@@ -11,6 +11,7 @@ add_library(facetrack STATIC
   io/atomic_file.cpp
   io/init_json.cpp
   io/track_csv.cpp
+  io/track_jsonl.cpp
   io/video.cpp
   model/candide_model.cpp
   model/face_geometry.cpp

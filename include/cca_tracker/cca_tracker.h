@@ -4,8 +4,10 @@
 // and Charbit on the Candide-3 model. See docs/API.md.
 //
 // Model (model.h) → Start (start.h) + Options (options.h) → Tracker
-// (tracker.h) → FrameResult (types.h); or track_video (video.h) for a file.
+// (tracker.h) → FrameResult (types.h); or track_video (video.h) for a file;
+// TRACK.csv and JSON lines of the results (formats.h).
 
+#include "cca_tracker/formats.h"
 #include "cca_tracker/model.h"
 #include "cca_tracker/options.h"
 #include "cca_tracker/start.h"

@@ -9,6 +9,7 @@ add_library(face_backend_choice STATIC backend_choice.cpp)
 target_link_libraries(face_backend_choice PUBLIC facevk PRIVATE cca_warnings)
 
 add_library(cca_tracker SHARED
+  formats.cpp
   frames.cpp
   model.cpp
   options.cpp
@@ -31,6 +32,7 @@ target_sources(cca_tracker PUBLIC FILE_SET HEADERS
   BASE_DIRS ${PROJECT_SOURCE_DIR}/include ${api_generated_dir}
   FILES
     ${api_header_dir}/cca_tracker.h
+    ${api_header_dir}/formats.h
     ${api_header_dir}/model.h
     ${api_header_dir}/options.h
     ${api_header_dir}/start.h

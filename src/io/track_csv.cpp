@@ -1,5 +1,7 @@
 #include "io/track_csv.h"
 
+#include "io/number_text.h"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -19,20 +21,24 @@ std::string track_csv_header(int vertex_count) {
 }
 
 void write_track_row(std::ostream& out, const TrackRow& row) {
+  out << track_csv_row(row);
+}
+
+std::string track_csv_row(const TrackRow& row) {
   // Enough digits that a read-back state reproduces the vertices to 1e-4 px.
-  char buffer[64];
+  std::string line = std::to_string(row.frame);
   auto put = [&](double value) {
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 9);
-    out << ',' << std::string_view(buffer, ec == std::errc() ? static_cast<size_t>(end - buffer) : 0);
+    line += ',';
+    append_number(line, value);
   };
-  out << row.frame;
   put(row.timestamp);
-  out << ',' << (row.success ? 1 : 0);
+  line += row.success ? ",1" : ",0";
   put(row.confidence);
   for (int k = 0; k < kStateSize; ++k) put(row.state[k]);
   for (const auto& v : row.vertices_in_image) put(v.x());
   for (const auto& v : row.vertices_in_image) put(v.y());
-  out << '\n';
+  line += '\n';
+  return line;
 }
 
 namespace {

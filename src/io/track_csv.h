@@ -25,6 +25,8 @@ struct TrackRow {
 
 std::string track_csv_header(int vertex_count);
 void write_track_row(std::ostream& out, const TrackRow& row);
+// The same row as text, newline included.
+std::string track_csv_row(const TrackRow& row);
 
 // Throws std::runtime_error naming the file and line on malformed input.
 std::vector<TrackRow> read_track_csv(const std::filesystem::path& path);

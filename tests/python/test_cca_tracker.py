@@ -97,6 +97,16 @@ def test_track_video_gives_cca_tracks_numbers(seq, tmp_path):
     assert_same(first, expected, slice(0, 3))
 
 
+def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
+    out = tmp_path / "track.csv"
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),
+                    "--out", str(out), "--backend", "cpu", "--frames", "5"], check=True, capture_output=True)
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5)
+    assert isinstance(got.text, bytes) and got.text == out.read_bytes()
+    assert got.frames == 5 and got.lost == 0 and got.fps > 0 and not got.ended_early
+    assert got.backend.startswith("cpu")
+
+
 def test_tracker_streams_fed_numpy_frames(seq, other_seq):
     a, b = grey_frames(seq / "video.mp4"), grey_frames(other_seq / "video.mp4")
     assert len(a) == len(b) == FRAMES

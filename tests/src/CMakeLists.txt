@@ -20,3 +20,4 @@ target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/
 cca_add_test(training_set_test SOURCES training_set_test.cpp LIBS facetrack facesynth)
 cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)
 cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)
+cca_add_test(track_jsonl_test SOURCES track_jsonl_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
