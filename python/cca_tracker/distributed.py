@@ -87,7 +87,7 @@ def plan_jobs(args, out_dir):
     """The videos as absolute paths with their starts; raises ValueError on a missing file or a repeated stem."""
     jobs, stems = [], {}
     for k, name in enumerate(args.videos):
-        video = Path(name).resolve()
+        video = Path(os.path.abspath(name))  # not resolve(): a link's own name gives the stem
         if not video.is_file():
             raise ValueError(f"video '{name}' does not exist")
         if video.stem in stems:
@@ -95,7 +95,7 @@ def plan_jobs(args, out_dir):
         stems[video.stem] = name
         init = args.init[0] if len(args.init) == 1 else args.init[k]
         if init != "auto":
-            init_path = Path(init.format(dir=video.parent, stem=video.stem)).resolve()
+            init_path = Path(os.path.abspath(init.format(dir=video.parent, stem=video.stem)))
             if not init_path.is_file():
                 raise ValueError(f"INIT.json '{init_path}' for video '{name}' does not exist")
             init = str(init_path)
@@ -169,14 +169,14 @@ def _worker_check():
 
 
 def run(args):
+    out_dir = Path(os.path.abspath(args.out))
+    jobs = plan_jobs(args, out_dir)  # bad input fails before Dask is even imported (seconds)
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError:
         raise RuntimeError("Dask's distributed is not installed (Debian: apt-get install python3-distributed)") from None
     from cca_tracker.video_task import track_one
 
-    out_dir = Path(args.out).resolve()
-    jobs = plan_jobs(args, out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     summary_path = out_dir / SUMMARY
     entries = read_summary(summary_path)
@@ -194,7 +194,7 @@ def run(args):
                "relocate": args.relocate, "max_frames": args.frames, "variant": args.variant}
     cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True,
                            dashboard_address=None) if args.local else None
-    try:
+    try:  # the summary is written whatever happens: it records what is on disk
         try:
             client = Client(cluster if cluster else args.scheduler, timeout="30s")
         except OSError as e:
@@ -210,7 +210,7 @@ def run(args):
     finally:
         if cluster:
             cluster.close()
-    write_atomically(summary_path, (json.dumps({"videos": entries}, indent=1, sort_keys=True) + "\n").encode())
+        write_atomically(summary_path, (json.dumps({"videos": entries}, indent=1, sort_keys=True) + "\n").encode())
     return status
 
 

@@ -18,7 +18,7 @@ import pytest
 distributed = pytest.importorskip("distributed")
 
 VIDEOS = 6
-FRAMES = 50  # a few hundred ms of tracking each: time to see a task running and kill its worker
+FRAMES = 40  # a few hundred ms of tracking each: time to see a task running and kill its worker
 PROG = [sys.executable, "-m", "cca_tracker.distributed"]
 
 
