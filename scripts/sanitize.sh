@@ -48,14 +48,15 @@ launcher=()
 [[ -n "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER="$CMAKE_CXX_COMPILER_LAUNCHER")
 
 start=$SECONDS
-# No Python module here: it would load the ASan runtime into an
-# uninstrumented interpreter (python_test and install_test run in the Release suite).
+# No Python module and no GStreamer element here: they would load the ASan
+# runtime into an uninstrumented interpreter or gst-launch-1.0 (python_test,
+# install_test and the gst tests run in the Release suite).
 # RelWithDebInfo with its flags replaced: -O1 -g and no -DNDEBUG.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCCA_WERROR="${CCA_WERROR:-ON}" -DCCA_TEST_MODULES= -DCCA_BUILD_PYTHON=OFF "${launcher[@]}" >/dev/null
+  -DCCA_WERROR="${CCA_WERROR:-ON}" -DCCA_TEST_MODULES= -DCCA_BUILD_PYTHON=OFF -DCCA_BUILD_GSTREAMER=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "${CCA_ASAN_JOBS:-$(nproc)}"
 built=$SECONDS
 echo "sanitize.sh: built in $((built - start)) s" >&2
