@@ -110,7 +110,7 @@ def kill_a_worker_while_it_tracks(client, cluster, run):
         for address, keys in client.processing().items():
             if keys:
                 name = names[address]
-                time.sleep(0.05)  # into the video: past the task's start, well before its end
+                time.sleep(0.02)  # into the task (model, training: 0.2 s and more), well before its end
                 cluster.workers[name].send_signal(signal.SIGKILL)
                 cluster.workers[name].wait()
                 return name, address, sorted(keys)
