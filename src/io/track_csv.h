@@ -28,9 +28,11 @@ struct TrackRow {
   float visible_fraction = 1.0f;  // read from cca-synth's visible_fraction column (1 without one)
 };
 
-// `face_ids`: with the face_id column after y_112.
+// `face_ids`: with the face_id column after y_112 (cca-track's TRACK.csv).
 std::string track_csv_header(int vertex_count, bool face_ids = false);
 void write_track_row(std::ostream& out, const TrackRow& row, bool face_ids = false);
+// The same row as text, newline included.
+std::string track_csv_row(const TrackRow& row, bool face_ids = false);
 
 // Throws std::runtime_error naming the file and line on malformed input.
 std::vector<TrackRow> read_track_csv(const std::filesystem::path& path);

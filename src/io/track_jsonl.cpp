@@ -1,6 +1,7 @@
 #include "io/track_jsonl.h"
 
-#include <charconv>
+#include "io/number_text.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -20,9 +21,7 @@ class JsonLine {
       out_ += "null";
       return;
     }
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 9);
-    out_.append(buffer, ec == std::errc() ? end : buffer);
+    append_number(out_, value);
   }
   void integer(long long value) { out_ += std::to_string(value); }
   void string(std::string_view text) {
@@ -57,8 +56,10 @@ class JsonLine {
 
 std::string track_json_line(const TrackRow& row, std::string_view source) {
   JsonLine j;
-  j.key("source");
-  j.string(source);
+  if (!source.empty()) {
+    j.key("source");
+    j.string(source);
+  }
   j.key("frame");
   j.integer(row.frame);
   j.key("face_id");

@@ -26,3 +26,4 @@ cca_add_test(track_output_test SOURCES track_output_test.cpp LIBS facetrack nloh
 cca_add_test(async_training_test SOURCES async_training_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/face_scene.cpp LIBS facetrack facesynth)
 target_include_directories(async_training_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend ${CMAKE_CURRENT_SOURCE_DIR})
+cca_add_test(track_jsonl_test SOURCES track_jsonl_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)

@@ -1,7 +1,6 @@
-// TRACK.csv's face_id column and the JSON lines of the same rows: a row
-// written and read back keeps its face id; its JSON line parses (by an
-// independent JSON parser) to the same values as the CSV's text; names are
-// escaped and non-finite numbers become null.
+// TRACK.csv's face_id column and the JSON lines' source: a row written and
+// read back keeps its face id; a JSON line names its source, escaped (the
+// values against the CSV's are track_jsonl_test's).
 #include "io/track_csv.h"
 #include "io/track_jsonl.h"
 
@@ -11,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace face {
 namespace {
@@ -43,31 +41,11 @@ TEST(TrackOutput, TheFaceIdColumnIsWrittenAndReadBack) {
   EXPECT_EQ(track_csv_header(3, true).substr(track_csv_header(3).size()), ",face_id");
 }
 
-TEST(TrackOutput, AJsonLineHasTheCsvRowsValues) {
-  const TrackRow row = sample_row();
-  const std::string line = track_json_line(row, "talk.mp4");
-  EXPECT_EQ(line.find('\n'), std::string::npos);
-  const auto j = nlohmann::json::parse(line);
+TEST(TrackOutput, AJsonLineNamesItsSource) {
+  const auto j = nlohmann::json::parse(track_json_line(sample_row(), "talk.mp4"));
   EXPECT_EQ(j.at("source"), "talk.mp4");
-  EXPECT_EQ(j.at("frame"), 12);
   EXPECT_EQ(j.at("face_id"), 2);
-  EXPECT_EQ(j.at("success"), 1);
-  // The numbers are the CSV's: parse its fields and compare.
-  std::ostringstream csv;
-  write_track_row(csv, row);
-  std::vector<double> fields;
-  std::stringstream split(csv.str());
-  for (std::string f; std::getline(split, f, ',');) fields.push_back(std::stod(f));
-  EXPECT_EQ(j.at("timestamp").get<double>(), fields[1]);
-  EXPECT_EQ(j.at("confidence").get<double>(), fields[3]);
-  for (int k = 0; k < kPoseSize; ++k) EXPECT_EQ(j.at(std::string(kPoseNames[k])).get<double>(), fields[4 + k]) << k;
-  for (int u = 0; u < kAnimationSize; ++u)
-    EXPECT_EQ(j.at(std::string(kTrackedUnits[u].csv_name)).get<double>(), fields[4 + kPoseSize + u]) << u;
-  ASSERT_EQ(j.at("x").size(), 3u);
-  for (int v = 0; v < 3; ++v) {
-    EXPECT_EQ(j.at("x")[v].get<double>(), fields[4 + kStateSize + v]);
-    EXPECT_EQ(j.at("y")[v].get<double>(), fields[4 + kStateSize + 3 + v]);
-  }
+  EXPECT_EQ(j.at("frame"), 12);
 }
 
 TEST(TrackOutput, NamesAreEscapedAndNonFiniteNumbersAreNull) {
