@@ -2,8 +2,8 @@
 # Builds the CPU backend, the thread pool and the multi-stream tracker with
 # ThreadSanitizer into build-tsan/ and runs their tests there: the threaded
 # backend against the one-thread one, whole frames over worker threads, the
-# tracker and its loss recovery. Exits non-zero on any build failure, failed
-# test or data-race report.
+# tracker and its loss recovery, trainings beside tracking. Exits non-zero
+# on any build failure, failed test or data-race report.
 set -euo pipefail
 
 usage() {
@@ -32,7 +32,7 @@ done
 
 cd "$(dirname "$0")/.."
 build=build-tsan
-tests=(thread_pool_test cpu_backend_threads_test whole_frame_test tracker_test loss_recovery_test)
+tests=(thread_pool_test cpu_backend_threads_test whole_frame_test tracker_test loss_recovery_test async_training_test)
 start=$SECONDS
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \

@@ -49,8 +49,10 @@ std::uint64_t cpu_bytes_per_stream(const SfiLayouts& layouts, int variant) {
   return bytes;
 }
 
-std::unique_ptr<TrackingBackend> make_backend(const BenchSettings& s, std::shared_ptr<const SfiLayouts> layouts,
-                                              VulkanBackend*& vulkan) {
+}  // namespace
+
+std::unique_ptr<TrackingBackend> make_bench_backend(const BenchSettings& s, std::shared_ptr<const SfiLayouts> layouts,
+                                                    VulkanBackend*& vulkan) {
   vulkan = nullptr;
   if (s.backend == "cpu") return std::make_unique<CpuBackend>(std::move(layouts), s.cpu);
   if (s.backend != "vulkan") throw std::invalid_argument("unknown backend '" + s.backend + "' (cpu or vulkan)");
@@ -67,13 +69,11 @@ std::unique_ptr<TrackingBackend> make_backend(const BenchSettings& s, std::share
   return backend;
 }
 
-}  // namespace
-
 BenchResult run_bench(const BenchSequence& seq, const BenchSettings& s) {
   if (seq.greys.size() < 2) throw std::invalid_argument("the benchmark needs a training frame and frames to track");
   const auto layouts = SfiLayouts::build(seq.geometry->model());
   VulkanBackend* vulkan = nullptr;
-  MultiTracker tracker(s.tracker, make_backend(s, layouts, vulkan), layouts);
+  MultiTracker tracker(s.tracker, make_bench_backend(s, layouts, vulkan), layouts);
   BenchResult r;
   r.backend = s.backend;
   r.streams = s.streams;

@@ -4,6 +4,7 @@
 // advanced together by MultiTracker::track on one backend, every call timed.
 
 #include "backend/cpu_backend_options.h"
+#include "backend/tracking_backend.h"
 #include "backend/vulkan/shader_profile.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
@@ -12,8 +13,13 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace face {
+class VulkanBackend;
+}
 
 namespace face::tools {
 
@@ -66,5 +72,10 @@ struct BenchResult {
 };
 
 BenchResult run_bench(const BenchSequence& sequence, const BenchSettings& settings);
+
+// The backend settings.backend names, set up as settings say; `vulkan`
+// points at it when it is the Vulkan one (else nullptr).
+std::unique_ptr<TrackingBackend> make_bench_backend(const BenchSettings& settings,
+                                                    std::shared_ptr<const SfiLayouts> layouts, VulkanBackend*& vulkan);
 
 }  // namespace face::tools

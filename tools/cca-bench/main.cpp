@@ -5,8 +5,10 @@
 // MultiTracker::track only; training is reported per stream. A benchmark,
 // not a test: nothing here fails on a slow machine. On lavapipe the device
 // work runs on LP_NUM_THREADS threads (1 = per core); say which you used.
+// --startup measures start-up instead (startup_bench.h).
 #include "bench_run.h"
 #include "bench_sequence.h"
+#include "startup_bench.h"
 #include "common/shader_profile_output.h"
 #include "common/tool_main.h"
 #include "model/model_locator.h"
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -38,6 +41,11 @@ struct Arguments {
   // CPU backend configurations, each run in turn (e.g. --threads 1,2 --cpu-simd off,on).
   std::vector<int> cpu_threads = {0};
   std::vector<std::string> cpu_simd = {"auto"};
+  // --startup: start-up figures instead of the tracking runs.
+  bool startup = false;
+  std::vector<int> startup_streams = {1, 64, 1024};
+  std::vector<int> training_threads = {1, 2};
+  int beside_streams = 64;
   BenchSettings settings;
 };
 
@@ -104,10 +112,65 @@ nlohmann::json to_json(const BenchResult& r, const Arguments& args) {
           {"lp_num_threads", lp_threads()}};
 }
 
+// Start-up of every stream count with every training thread count, then a
+// training beside tracking, per backend; a table, or one JSON object.
+int run_startup(const Arguments& args, const std::vector<BenchSettings>& runs, const face::tools::LoadedSequence& loaded) {
+  nlohmann::json startup = nlohmann::json::array(), beside = nlohmann::json::array();
+  if (!args.json)
+    std::printf("%-7s %8s %8s %10s %14s %18s\n", "backend", "streams", "threads", "total s", "s per stream",
+                "CPU s per stream");
+  std::vector<std::string> done;
+  for (BenchSettings s : runs) {
+    if (std::find(done.begin(), done.end(), s.backend) != done.end()) continue;  // once per backend
+    done.push_back(s.backend);
+    s.frames = args.frames;
+    for (int streams : args.startup_streams)
+      for (int threads : args.training_threads) {
+        const face::tools::StartupFigure f = face::tools::time_startup(loaded.frames, s, streams, threads);
+        if (args.json) {
+          startup.push_back({{"backend", f.backend}, {"streams", f.streams}, {"threads", f.threads},
+                             {"total_s", f.total_s}, {"per_stream_s", f.per_stream_s},
+                             {"cpu_s_per_stream", f.cpu_s_per_stream}});
+          continue;
+        }
+        std::printf("%-7s %8d %8d %10.2f %14.4f %18.4f\n", f.backend.c_str(), f.streams, f.threads, f.total_s,
+                    f.per_stream_s, f.cpu_s_per_stream);
+        std::fflush(stdout);
+      }
+    const face::tools::BesideFigure b = face::tools::time_training_beside(loaded.frames, s, args.beside_streams);
+    if (args.json) {
+      beside.push_back({{"backend", b.backend}, {"streams", b.streams}, {"frames_before", b.frames_before},
+                        {"ms_per_frame_before", b.ms_per_frame_before},
+                        {"frames_while_training", b.frames_while_training},
+                        {"ms_per_frame_while_training", b.ms_per_frame_while_training},
+                        {"max_ms_while_training", b.max_ms_while_training}, {"training_s", b.training_s},
+                        {"sync_stall_ms", b.sync_stall_ms}});
+      continue;
+    }
+    std::printf("%s, %d streams tracked while one more trains beside them: %.2f ms per frame before (%d frames), "
+                "%.2f ms (max %.2f) while it trained (%d frames, %.2f s); trained on the tracking thread instead, "
+                "it holds one frame up %.0f ms\n",
+                b.backend.c_str(), b.streams, b.ms_per_frame_before, b.frames_before, b.ms_per_frame_while_training,
+                b.max_ms_while_training, b.frames_while_training, b.training_s, b.sync_stall_ms);
+  }
+  if (args.json) {
+    const nlohmann::json out = {{"sequence", loaded.description},
+                                {"variant", args.settings.tracker.variant},
+                                {"lp_num_threads", lp_threads()},
+                                {"startup", startup},
+                                {"training_beside_tracking", beside}};
+    std::cout << out.dump(2) << "\n";
+  }
+  return 0;
+}
+
 int run(Arguments& args) {
   std::vector<std::string> backends;
   if (args.backend == "all" || args.backend == "cpu") backends.push_back("cpu");
   if (args.backend == "all" || args.backend == "vulkan") backends.push_back("vulkan");
+  if (args.startup && args.settings.share_training)
+    throw std::runtime_error("--startup trains every stream on its own; --share-training does not go with it");
+  if (args.startup && !args.profile_json.empty()) throw std::runtime_error("--startup does not profile; drop --profile");
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   if (!args.profile_json.empty() && args.backend == "cpu")
     throw std::runtime_error("--profile needs the Vulkan backend (it reads device timestamps); use --backend vulkan "
@@ -118,6 +181,10 @@ int run(Arguments& args) {
       args.video.empty() ? face::tools::synthetic_sequence(model, args.sequence_frames)
                          : face::tools::video_sequence(model, args.video, args.init, args.sequence_frames);
   const face::tools::BenchSequence& seq = loaded.frames;
+  std::vector<BenchSettings> runs;
+  for (const std::string& backend : backends)
+    for (const BenchSettings& s : runs_of(backend, args)) runs.push_back(s);
+  if (args.startup) return run_startup(args, runs, loaded);
   if (!args.json) {
     std::printf("cca-bench: %s", loaded.description.c_str());
     if (loaded.decode_ms_per_frame > 0)
@@ -127,9 +194,6 @@ int run(Arguments& args) {
     print_table_header();
   }
   nlohmann::json records = nlohmann::json::array(), profiles = nlohmann::json::array();
-  std::vector<BenchSettings> runs;
-  for (const std::string& backend : backends)
-    for (const BenchSettings& s : runs_of(backend, args)) runs.push_back(s);
   std::string device_shown, cpu_shown;
   for (int streams : args.streams) {
     for (BenchSettings s : runs) {
@@ -194,6 +258,16 @@ int main(int argc, char** argv) {
   app.add_option("--blocks", args.settings.blocks, "Vulkan tuning: workgroups per stream and pass (0: auto)");
   app.add_flag("--share-training", args.settings.share_training,
                "train the first stream only and copy its model to the others (start thousands of streams in seconds)");
+  app.add_flag("--startup", args.startup,
+               "instead of the tracking runs: time to start --startup-streams streams, each training its own model, "
+               "on each --training-threads count, and the frame time of --beside-streams streams while one more "
+               "trains beside them (JSON: one object with \"startup\" and \"training_beside_tracking\")");
+  app.add_option("--startup-streams", args.startup_streams, "--startup: stream counts to start")
+      ->delimiter(',')->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--training-threads", args.training_threads, "--startup: training thread counts to compare")
+      ->delimiter(',')->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--beside-streams", args.beside_streams, "--startup: streams tracked while one more trains")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--frame-layout", args.settings.frame_layout, "Vulkan tuning: frames as auto, bytes, pairs or quads")
       ->capture_default_str()->check(CLI::IsMember({"auto", "bytes", "pairs", "quads"}));
   CCA_TOOL_MAIN(app, argc, argv, "cca-bench", [&] { return run(args); });
