@@ -65,15 +65,23 @@ class Checker {
   std::string source_;
 };
 
-}  // namespace
-
-InitSpec parse_init_json(const std::string& text, const std::string& source_name) {
-  json doc;
+json parse_document(const std::string& text, const std::string& source_name) {
   try {
-    doc = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for e.g. 1e400
     throw std::runtime_error(source_name + ": not valid JSON (" + e.what() + ")");
   }
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open INIT.json '" + path.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+InitSpec spec_of(const json& doc, const std::string& source_name) {
   const Checker check(source_name);
   if (!doc.is_object()) throw std::runtime_error(source_name + ": must hold a JSON object");
   InitSpec spec;
@@ -126,12 +134,29 @@ InitSpec parse_init_json(const std::string& text, const std::string& source_name
   return spec;
 }
 
-InitSpec read_init_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open INIT.json '" + path.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_init_json(text.str(), path.string());
+}  // namespace
+
+InitSpec parse_init_json(const std::string& text, const std::string& source_name) {
+  return spec_of(parse_document(text, source_name), source_name);
+}
+
+InitSpec read_init_json(const std::filesystem::path& path) { return parse_init_json(read_text(path), path.string()); }
+
+std::vector<InitSpec> parse_init_faces(const std::string& text, const std::string& source_name) {
+  const json doc = parse_document(text, source_name);
+  if (!doc.is_object() || !doc.contains("faces")) return {spec_of(doc, source_name)};
+  const json& faces = doc.at("faces");
+  if (!faces.is_array() || faces.empty())
+    throw std::runtime_error(source_name + ": 'faces' must be a non-empty array of INIT objects");
+  if (doc.size() > 1) throw std::runtime_error(source_name + ": with 'faces', every key belongs inside a face");
+  std::vector<InitSpec> out;
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    out.push_back(spec_of(faces[k], source_name + ": faces[" + std::to_string(k) + "]"));
+  return out;
+}
+
+std::vector<InitSpec> read_init_faces(const std::filesystem::path& path) {
+  return parse_init_faces(read_text(path), path.string());
 }
 
 void write_init_json(const std::filesystem::path& path, const InitSpec& spec) {

@@ -28,6 +28,10 @@ struct InitSpec {
 // Throws std::runtime_error naming the file and the offending key.
 InitSpec read_init_json(const std::filesystem::path& path);
 InitSpec parse_init_json(const std::string& text, const std::string& source_name);
+// Several faces: {"faces": [INIT, INIT, ...]}, the faces' ids in that order;
+// a plain INIT.json is one face.
+std::vector<InitSpec> read_init_faces(const std::filesystem::path& path);
+std::vector<InitSpec> parse_init_faces(const std::string& text, const std::string& source_name);
 // Writes atomically.
 void write_init_json(const std::filesystem::path& path, const InitSpec& spec);
 

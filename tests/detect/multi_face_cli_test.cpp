@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -29,14 +31,14 @@ Rows by_frame_and_face(const std::vector<TrackRow>& rows) {
 
 class MultiFaceCli : public testing::ToolTest {
  protected:
-  Rows synth_and_track(int faces, int frames, const std::string& track_flags) {
+  Rows synth_and_track(int faces, int frames, const std::string& track_flags, const std::string& init = "auto") {
     const ToolRun synth = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("seq") +
                                                  "' --faces " + std::to_string(faces) + " --frames " +
                                                  std::to_string(frames) + " --seed " + std::to_string(faces + 1));
     EXPECT_EQ(synth.status, 0) << synth.err;
     truth_ = by_frame_and_face(read_track_csv(path("seq/truth.csv")));
     const ToolRun r = run(CCA_TRACK_EXE, "--model '" + testing::model_path() + "' '" + path("seq/video.mp4") +
-                                             "' --init auto --max-faces " + std::to_string(faces) + " --out '" +
+                                             "' --init " + init + " --max-faces " + std::to_string(faces) + " --out '" +
                                              path("track.csv") + "' --backend cpu " + track_flags);
     EXPECT_EQ(r.status, 0) << r.err;
     err_ = r.err;
@@ -99,6 +101,31 @@ TEST_F(MultiFaceCli, TwoFacesThatCrossKeepTheirIds) {
     EXPECT_LT(mean(e), 0.055) << "face " << id;
   }
   for (const auto& [frame, faces] : track) EXPECT_EQ(faces.size(), 2u) << "frame " << frame;
+}
+
+TEST_F(MultiFaceCli, FromExactStartsTwoCrossingFacesTrackWithinTwoPercent) {
+  // One INIT.json of both faces, from cca-synth's init_<id>.json (the tracking
+  // alone, without the automatic start's error).
+  const ToolRun synth = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("exact") +
+                                               "' --faces 2 --frames 100 --seed 3");
+  ASSERT_EQ(synth.status, 0) << synth.err;
+  std::ofstream(path("faces.json")) << "{\"faces\": [" << slurp(path("exact/init_0.json")) << ","
+                                    << slurp(path("exact/init_1.json")) << "]}";
+  std::filesystem::rename(path("exact"), path("seq"));
+  truth_ = by_frame_and_face(read_track_csv(path("seq/truth.csv")));
+  const ToolRun r = run(CCA_TRACK_EXE, "--model '" + testing::model_path() + "' '" + path("seq/video.mp4") +
+                                           "' --init '" + path("faces.json") + "' --max-faces 2 --out '" +
+                                           path("track.csv") + "' --backend cpu");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Rows track = by_frame_and_face(read_track_csv(path("track.csv")));
+  std::map<int, std::vector<double>> errors;
+  check_identities(track, errors);
+  ASSERT_EQ(errors.size(), 2u) << r.err;
+  for (const auto& [id, e] : errors) {
+    EXPECT_EQ(ids_.at(id), id) << "the INIT.json's order gives the ids";
+    EXPECT_GT(e.size(), 85u) << "face " << id;
+    EXPECT_LT(mean(e), 0.02) << "face " << id;
+  }
 }
 
 TEST_F(MultiFaceCli, AFaceThatLeavesAndComesBackKeepsItsId) {

@@ -58,5 +58,27 @@ TEST(InitJson, RejectsMalformedDocuments) {
   expect_error(R"({"pose": {"tz": 1e300}})", "'pose.tz' is beyond float range");
 }
 
+TEST(InitJson, SeveralFacesInOneDocumentKeepTheirOrder) {
+  const auto faces = parse_init_faces(R"({"faces": [{"pose": {"tx": -1, "tz": 6}}, {"pose": {"tx": 2, "tz": 7}}]})", "f.json");
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_FLOAT_EQ(faces[0].pose->tx, -1.0f);
+  EXPECT_FLOAT_EQ(faces[1].pose->tz, 7.0f);
+  // A plain INIT.json is one face.
+  EXPECT_EQ(parse_init_faces(R"({"pose": {"tz": 5}})", "one.json").size(), 1u);
+  auto message_of = [](const std::string& text) {
+    try {
+      parse_init_faces(text, "f.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(message_of(R"({"faces": []})").find("non-empty array"), std::string::npos);
+  EXPECT_NE(message_of(R"({"faces": [{}], "pose": {"tz": 5}})").find("every key belongs inside a face"), std::string::npos);
+  EXPECT_NE(message_of(R"({"faces": [{}, {"pose": {"tz": -1}}]})").find("f.json: faces[1]: 'pose.tz' must be positive"),
+            std::string::npos)
+      << message_of(R"({"faces": [{}, {"pose": {"tz": -1}}]})");
+}
+
 }  // namespace
 }  // namespace face

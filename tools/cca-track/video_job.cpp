@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 
 namespace face::tools {
 namespace {
@@ -82,10 +83,16 @@ void VideoJob::find_start() {
     backlog_.pop_front();
     std::vector<cv::Mat> first{frame_->grey};
     for (const DecodedFrame& f : backlog_) first.push_back(f.grey);
-    if (settings_.init != "auto" || settings_.roster.max_faces == 1)
+    if (settings_.init != "auto") {
+      start_faces_ = context_.initial_faces.resolve_faces(settings_.init, first, spec_);
+      if (static_cast<int>(start_faces_.size()) > settings_.roster.max_faces)
+        throw std::runtime_error("'" + settings_.init + "' has " + std::to_string(start_faces_.size()) +
+                                 " faces, more than --max-faces " + std::to_string(settings_.roster.max_faces));
+    } else if (settings_.roster.max_faces == 1) {
       start_faces_ = {context_.initial_faces.resolve(settings_.init, first, spec_)};
-    else
+    } else {
       find_start_faces(first);
+    }
   } catch (const std::exception& e) {
     fail(e.what());
   }

@@ -30,6 +30,14 @@ InitialFace InitialFaces::resolve(const std::string& init, std::span<const cv::M
   return found->face;
 }
 
+std::vector<InitialFace> InitialFaces::resolve_faces(const std::string& init, std::span<const cv::Mat> first_frames,
+                                                    const std::string& video_name) {
+  if (init == "auto" || first_frames.empty()) return {resolve(init, first_frames, video_name)};
+  std::vector<InitialFace> faces;
+  for (const InitSpec& spec : read_init_faces(init)) faces.push_back(resolve_init(spec, model_, first_frames[0].size()));
+  return faces;
+}
+
 void InitialFaces::set_auto_frames(int frames) {
   if (frames < 1 || frames > 1000) throw std::invalid_argument("--init-frames must be in 1..1000");
   auto_frames_ = frames;

@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace face::tools {
 
@@ -29,6 +30,10 @@ class InitialFaces {
   // (AutoInitializer::initialize_sequence). Throws std::runtime_error with
   // one line when there is no face in frame 0.
   InitialFace resolve(const std::string& init, std::span<const cv::Mat> first_frames, const std::string& video_name);
+  // The same for an INIT.json of several faces ({"faces": [...]}; a plain
+  // one is one face); auto gives resolve()'s one face.
+  std::vector<InitialFace> resolve_faces(const std::string& init, std::span<const cv::Mat> first_frames,
+                                         const std::string& video_name);
 
   // How many of a video's first frames --init auto fits (1: frame 0 alone).
   void set_auto_frames(int frames);
