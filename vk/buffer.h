@@ -13,6 +13,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/memory.h"
+#include "vk/owner.h"
 
 namespace vkc {
 
@@ -30,13 +31,8 @@ class Buffer {
   // `name` is the debug-utils name and appears in every error about it.
   Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind kind,
          std::string_view name);
-  ~Buffer();
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
-  Buffer(Buffer&& other) noexcept;
-  Buffer& operator=(Buffer&& other) noexcept;
 
-  VkBuffer handle() const noexcept { return buffer_; }
+  VkBuffer handle() const noexcept { return buffer_.get(); }
   VkDeviceSize size() const noexcept { return size_; }
   VkBufferUsageFlags usage() const noexcept { return usage_; }
   MemoryKind kind() const noexcept { return kind_; }
@@ -54,11 +50,10 @@ class Buffer {
   }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
+  // The memory is declared first so that it is freed after the buffer bound
+  // to it (a move-assignment frees it first, which Vulkan allows).
   DeviceMemory memory_;
+  Owner<VkBuffer, VkDevice, DestroyWith<vkDestroyBuffer>> buffer_;
   VkDeviceSize size_ = 0;
   VkBufferUsageFlags usage_ = 0;
   MemoryKind kind_ = MemoryKind::kHostVisible;

@@ -54,7 +54,7 @@ std::string format_name(VkFormat format) {
 
 BufferView::BufferView(const Device& device, const Buffer& buffer, VkFormat format,
                        std::string_view name, VkDeviceSize offset, VkDeviceSize range)
-    : device_(device.handle()), format_(format) {
+    : format_(format) {
   const std::string what = "texel view '" + std::string(name) + "' on buffer '" + buffer.name() + "'";
   const std::uint32_t size = texel_size(format);
   if (size == 0) {
@@ -101,34 +101,9 @@ BufferView::BufferView(const Device& device, const Buffer& buffer, VkFormat form
   info.format = format;
   info.offset = offset;
   info.range = bytes;
-  check(vkCreateBufferView(device_, &info, nullptr, &view_), "vkCreateBufferView",
-        "creating " + what);
-  device.set_name(VK_OBJECT_TYPE_BUFFER_VIEW, view_, name);
-}
-
-BufferView::~BufferView() { destroy(); }
-
-BufferView::BufferView(BufferView&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      view_(std::exchange(other.view_, VK_NULL_HANDLE)),
-      format_(other.format_),
-      texel_count_(std::exchange(other.texel_count_, 0)) {}
-
-BufferView& BufferView::operator=(BufferView&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-    format_ = other.format_;
-    texel_count_ = std::exchange(other.texel_count_, 0);
-  }
-  return *this;
-}
-
-void BufferView::destroy() noexcept {
-  if (view_ == VK_NULL_HANDLE) return;
-  vkDestroyBufferView(device_, view_, nullptr);
-  view_ = VK_NULL_HANDLE;
+  view_ = decltype(view_)::create(device.handle(), vkCreateBufferView, info, "vkCreateBufferView",
+                                  "creating " + what);
+  device.set_name(VK_OBJECT_TYPE_BUFFER_VIEW, handle(), name);
 }
 
 }  // namespace vkc

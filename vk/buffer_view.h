@@ -10,6 +10,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Buffer;
@@ -29,21 +31,13 @@ class BufferView {
   // rounded down to whole texels".
   BufferView(const Device& device, const Buffer& buffer, VkFormat format, std::string_view name,
              VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
-  ~BufferView();
-  BufferView(const BufferView&) = delete;
-  BufferView& operator=(const BufferView&) = delete;
-  BufferView(BufferView&& other) noexcept;
-  BufferView& operator=(BufferView&& other) noexcept;
 
-  VkBufferView handle() const noexcept { return view_; }
+  VkBufferView handle() const noexcept { return view_.get(); }
   VkFormat format() const noexcept { return format_; }
   VkDeviceSize texel_count() const noexcept { return texel_count_; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBufferView view_ = VK_NULL_HANDLE;
+  Owner<VkBufferView, VkDevice, DestroyWith<vkDestroyBufferView>> view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkDeviceSize texel_count_ = 0;
 };

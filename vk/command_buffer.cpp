@@ -15,66 +15,40 @@
 namespace vkc {
 
 CommandBuffer::CommandBuffer(const Device& device, const CommandPool& pool, std::string_view name)
-    : device_(device.handle()), pool_(pool.handle()), debug_utils_(device.debug_utils()) {
+    : debug_utils_(device.debug_utils()) {
   for (int i = 0; i < 3; ++i) max_group_count_[i] = device.limits().maxComputeWorkGroupCount[i];
   VkCommandBufferAllocateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-  info.commandPool = pool_;
+  info.commandPool = pool.handle();
   info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   info.commandBufferCount = 1;
-  check(vkAllocateCommandBuffers(device_, &info, &cmd_), "vkAllocateCommandBuffers",
-        "allocating command buffer '" + std::string(name) + "'");
-  device.set_name(VK_OBJECT_TYPE_COMMAND_BUFFER, cmd_, name);
-}
-
-CommandBuffer::~CommandBuffer() { destroy(); }
-
-CommandBuffer::CommandBuffer(CommandBuffer&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
-      cmd_(std::exchange(other.cmd_, VK_NULL_HANDLE)),
-      debug_utils_(other.debug_utils_) {
-  for (int i = 0; i < 3; ++i) max_group_count_[i] = other.max_group_count_[i];
-}
-
-CommandBuffer& CommandBuffer::operator=(CommandBuffer&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    cmd_ = std::exchange(other.cmd_, VK_NULL_HANDLE);
-    debug_utils_ = other.debug_utils_;
-    for (int i = 0; i < 3; ++i) max_group_count_[i] = other.max_group_count_[i];
-  }
-  return *this;
-}
-
-void CommandBuffer::destroy() noexcept {
-  if (cmd_ == VK_NULL_HANDLE) return;
-  vkFreeCommandBuffers(device_, pool_, 1, &cmd_);
-  cmd_ = VK_NULL_HANDLE;
+  cmd_ = decltype(cmd_)::create_by(
+      {device.handle(), pool.handle()},
+      [&](VkCommandBuffer* out) { return vkAllocateCommandBuffers(device.handle(), &info, out); },
+      "vkAllocateCommandBuffers", "allocating command buffer '" + std::string(name) + "'");
+  device.set_name(VK_OBJECT_TYPE_COMMAND_BUFFER, handle(), name);
 }
 
 void CommandBuffer::begin(Use use) {
   VkCommandBufferBeginInfo info{};
   info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
   info.flags = use == Use::kOnce ? VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT : 0;
-  check(vkBeginCommandBuffer(cmd_, &info), "vkBeginCommandBuffer", "starting to record commands");
+  check(vkBeginCommandBuffer(handle(), &info), "vkBeginCommandBuffer", "starting to record commands");
 }
 
 void CommandBuffer::end() {
-  check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer", "finishing recording commands");
+  check(vkEndCommandBuffer(handle()), "vkEndCommandBuffer", "finishing recording commands");
 }
 
 void CommandBuffer::bind_pipeline(const ComputePipeline& pipeline) {
-  vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+  vkCmdBindPipeline(handle(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
 }
 
 void CommandBuffer::bind_descriptor_set(const PipelineLayout& layout, const DescriptorSet& set,
                                         std::uint32_t set_index) {
-  const VkDescriptorSet handle = set.handle();
-  vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, layout.handle(), set_index, 1,
-                          &handle, 0, nullptr);
+  const VkDescriptorSet descriptors = set.handle();
+  vkCmdBindDescriptorSets(handle(), VK_PIPELINE_BIND_POINT_COMPUTE, layout.handle(), set_index, 1,
+                          &descriptors, 0, nullptr);
 }
 
 void CommandBuffer::push_constant_bytes(const PipelineLayout& layout,
@@ -85,7 +59,7 @@ void CommandBuffer::push_constant_bytes(const PipelineLayout& layout,
              ") do not fit the layout's " + std::to_string(layout.push_constant_bytes()) +
              "-byte range in multiples of 4");
   }
-  vkCmdPushConstants(cmd_, layout.handle(), VK_SHADER_STAGE_COMPUTE_BIT, offset,
+  vkCmdPushConstants(handle(), layout.handle(), VK_SHADER_STAGE_COMPUTE_BIT, offset,
                      static_cast<std::uint32_t>(bytes.size()), bytes.data());
 }
 
@@ -99,17 +73,17 @@ void CommandBuffer::dispatch(std::uint32_t x, std::uint32_t y, std::uint32_t z) 
                std::to_string(max_group_count_[i]) + "]");
     }
   }
-  vkCmdDispatch(cmd_, x, y, z);
+  vkCmdDispatch(handle(), x, y, z);
 }
 
 void CommandBuffer::memory_barrier(Access src, Access dst, std::string_view what_it_orders) {
   if (what_it_orders.empty()) fail(ErrorKind::kInvalidArgument, "a memory barrier must say what it orders");
-  debug_utils_.insert_label(cmd_, "barrier: " + std::string(what_it_orders));
+  debug_utils_.insert_label(handle(), "barrier: " + std::string(what_it_orders));
   VkMemoryBarrier barrier{};
   barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
   barrier.srcAccessMask = src.access;
   barrier.dstAccessMask = dst.access;
-  vkCmdPipelineBarrier(cmd_, src.stage, dst.stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+  vkCmdPipelineBarrier(handle(), src.stage, dst.stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
 void CommandBuffer::buffer_barrier(const Buffer& buffer, Access src, Access dst,
@@ -117,7 +91,7 @@ void CommandBuffer::buffer_barrier(const Buffer& buffer, Access src, Access dst,
   if (what_it_orders.empty()) {
     fail(ErrorKind::kInvalidArgument, "a barrier on '" + buffer.name() + "' must say what it orders");
   }
-  debug_utils_.insert_label(cmd_, "barrier: " + std::string(what_it_orders));
+  debug_utils_.insert_label(handle(), "barrier: " + std::string(what_it_orders));
   VkBufferMemoryBarrier barrier{};
   barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
   barrier.srcAccessMask = src.access;
@@ -127,7 +101,7 @@ void CommandBuffer::buffer_barrier(const Buffer& buffer, Access src, Access dst,
   barrier.buffer = buffer.handle();
   barrier.offset = 0;
   barrier.size = VK_WHOLE_SIZE;
-  vkCmdPipelineBarrier(cmd_, src.stage, dst.stage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+  vkCmdPipelineBarrier(handle(), src.stage, dst.stage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
 }
 
 void CommandBuffer::copy_buffer(const Buffer& src, const Buffer& dst, VkDeviceSize bytes,
@@ -138,16 +112,16 @@ void CommandBuffer::copy_buffer(const Buffer& src, const Buffer& dst, VkDeviceSi
                                           "' is empty or leaves one of the buffers");
   }
   const VkBufferCopy region{src_offset, dst_offset, bytes};
-  vkCmdCopyBuffer(cmd_, src.handle(), dst.handle(), 1, &region);
+  vkCmdCopyBuffer(handle(), src.handle(), dst.handle(), 1, &region);
 }
 
 void CommandBuffer::fill_buffer(const Buffer& buffer, std::uint32_t value) {
-  vkCmdFillBuffer(cmd_, buffer.handle(), 0, VK_WHOLE_SIZE, value);
+  vkCmdFillBuffer(handle(), buffer.handle(), 0, VK_WHOLE_SIZE, value);
 }
 
 void CommandBuffer::reset_queries(const TimestampQueryPool& pool) {
   if (!pool.supported()) return;
-  vkCmdResetQueryPool(cmd_, pool.handle(), 0, pool.count());
+  vkCmdResetQueryPool(handle(), pool.handle(), 0, pool.count());
 }
 
 void CommandBuffer::write_timestamp(const TimestampQueryPool& pool, std::uint32_t index,
@@ -157,7 +131,7 @@ void CommandBuffer::write_timestamp(const TimestampQueryPool& pool, std::uint32_
     fail(ErrorKind::kInvalidArgument, "timestamp query " + std::to_string(index) +
                                           " is outside the pool's " + std::to_string(pool.count()));
   }
-  vkCmdWriteTimestamp(cmd_, stage, pool.handle(), index);
+  vkCmdWriteTimestamp(handle(), stage, pool.handle(), index);
 }
 
 }  // namespace vkc

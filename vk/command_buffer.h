@@ -12,6 +12,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/debug_utils.h"
+#include "vk/owner.h"
 
 namespace vkc {
 
@@ -44,13 +45,8 @@ class CommandBuffer {
  public:
   CommandBuffer() = default;
   CommandBuffer(const Device& device, const CommandPool& pool, std::string_view name);
-  ~CommandBuffer();
-  CommandBuffer(const CommandBuffer&) = delete;
-  CommandBuffer& operator=(const CommandBuffer&) = delete;
-  CommandBuffer(CommandBuffer&& other) noexcept;
-  CommandBuffer& operator=(CommandBuffer&& other) noexcept;
 
-  VkCommandBuffer handle() const noexcept { return cmd_; }
+  VkCommandBuffer handle() const noexcept { return cmd_.get(); }
 
   // Resets what was recorded before. kOnce: submitted once; kReusable: the
   // recording is submitted again and again (never while still pending).
@@ -88,15 +84,16 @@ class CommandBuffer {
                        VkPipelineStageFlagBits stage);
 
   // Debug-utils label regions; no-ops without the extension.
-  void begin_label(std::string_view label) const { debug_utils_.begin_label(cmd_, label); }
-  void end_label() const { debug_utils_.end_label(cmd_); }
+  void begin_label(std::string_view label) const { debug_utils_.begin_label(handle(), label); }
+  void end_label() const { debug_utils_.end_label(handle()); }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  struct Free {
+    void operator()(PoolParent<VkCommandPool> parent, VkCommandBuffer cmd) const noexcept {
+      vkFreeCommandBuffers(parent.device, parent.pool, 1, &cmd);
+    }
+  };
+  Owner<VkCommandBuffer, PoolParent<VkCommandPool>, Free> cmd_;
   DebugUtils debug_utils_;
   std::uint32_t max_group_count_[3] = {0, 0, 0};
 };

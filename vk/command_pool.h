@@ -6,6 +6,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -14,19 +16,11 @@ class CommandPool {
  public:
   CommandPool() = default;
   CommandPool(const Device& device, std::string_view name);
-  ~CommandPool();
-  CommandPool(const CommandPool&) = delete;
-  CommandPool& operator=(const CommandPool&) = delete;
-  CommandPool(CommandPool&& other) noexcept;
-  CommandPool& operator=(CommandPool&& other) noexcept;
 
-  VkCommandPool handle() const noexcept { return pool_; }
+  VkCommandPool handle() const noexcept { return pool_.get(); }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
+  Owner<VkCommandPool, VkDevice, DestroyWith<vkDestroyCommandPool>> pool_;
 };
 
 }  // namespace vkc

@@ -13,7 +13,7 @@ namespace vkc {
 ComputePipeline::ComputePipeline(const Device& device, const PipelineLayout& layout,
                                  const ShaderModule& shader, std::span<const SpecConstant> constants,
                                  std::string_view name, const char* entry_point)
-    : device_(device.handle()), name_(name) {
+    : name_(name) {
   std::vector<VkSpecializationMapEntry> entries;
   std::vector<std::uint32_t> data;
   for (const SpecConstant& c : constants) {
@@ -41,33 +41,14 @@ ComputePipeline::ComputePipeline(const Device& device, const PipelineLayout& lay
   info.stage.pName = entry_point;
   info.stage.pSpecializationInfo = entries.empty() ? nullptr : &specialization;
   info.layout = layout.handle();
-  check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
-        "vkCreateComputePipelines",
-        "creating compute pipeline '" + name_ + "' from shader '" + shader.name() + "'");
-  device.set_name(VK_OBJECT_TYPE_PIPELINE, pipeline_, name_);
-}
-
-ComputePipeline::~ComputePipeline() { destroy(); }
-
-ComputePipeline::ComputePipeline(ComputePipeline&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      pipeline_(std::exchange(other.pipeline_, VK_NULL_HANDLE)),
-      name_(std::move(other.name_)) {}
-
-ComputePipeline& ComputePipeline::operator=(ComputePipeline&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
-    name_ = std::move(other.name_);
-  }
-  return *this;
-}
-
-void ComputePipeline::destroy() noexcept {
-  if (pipeline_ == VK_NULL_HANDLE) return;
-  vkDestroyPipeline(device_, pipeline_, nullptr);
-  pipeline_ = VK_NULL_HANDLE;
+  pipeline_ = decltype(pipeline_)::create_by(
+      device.handle(),
+      [&](VkPipeline* out) {
+        return vkCreateComputePipelines(device.handle(), VK_NULL_HANDLE, 1, &info, nullptr, out);
+      },
+      "vkCreateComputePipelines",
+      "creating compute pipeline '" + name_ + "' from shader '" + shader.name() + "'");
+  device.set_name(VK_OBJECT_TYPE_PIPELINE, handle(), name_);
 }
 
 }  // namespace vkc

@@ -11,6 +11,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -38,20 +40,12 @@ class ComputePipeline {
   ComputePipeline(const Device& device, const PipelineLayout& layout, const ShaderModule& shader,
                   std::span<const SpecConstant> constants, std::string_view name,
                   const char* entry_point = "main");
-  ~ComputePipeline();
-  ComputePipeline(const ComputePipeline&) = delete;
-  ComputePipeline& operator=(const ComputePipeline&) = delete;
-  ComputePipeline(ComputePipeline&& other) noexcept;
-  ComputePipeline& operator=(ComputePipeline&& other) noexcept;
 
-  VkPipeline handle() const noexcept { return pipeline_; }
+  VkPipeline handle() const noexcept { return pipeline_.get(); }
   const std::string& name() const noexcept { return name_; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  Owner<VkPipeline, VkDevice, DestroyWith<vkDestroyPipeline>> pipeline_;
   std::string name_;
 };
 

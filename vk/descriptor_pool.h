@@ -8,6 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -18,19 +20,11 @@ class DescriptorPool {
   // `sizes`: how many descriptors of each type all sets together may use.
   DescriptorPool(const Device& device, std::uint32_t max_sets,
                  const std::vector<VkDescriptorPoolSize>& sizes, std::string_view name);
-  ~DescriptorPool();
-  DescriptorPool(const DescriptorPool&) = delete;
-  DescriptorPool& operator=(const DescriptorPool&) = delete;
-  DescriptorPool(DescriptorPool&& other) noexcept;
-  DescriptorPool& operator=(DescriptorPool&& other) noexcept;
 
-  VkDescriptorPool handle() const noexcept { return pool_; }
+  VkDescriptorPool handle() const noexcept { return pool_.get(); }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  Owner<VkDescriptorPool, VkDevice, DestroyWith<vkDestroyDescriptorPool>> pool_;
 };
 
 }  // namespace vkc

@@ -7,6 +7,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Buffer;
@@ -20,13 +22,8 @@ class DescriptorSet {
   DescriptorSet() = default;
   DescriptorSet(const Device& device, const DescriptorPool& pool, const DescriptorSetLayout& layout,
                 std::string_view name);
-  ~DescriptorSet();
-  DescriptorSet(const DescriptorSet&) = delete;
-  DescriptorSet& operator=(const DescriptorSet&) = delete;
-  DescriptorSet(DescriptorSet&& other) noexcept;
-  DescriptorSet& operator=(DescriptorSet&& other) noexcept;
 
-  VkDescriptorSet handle() const noexcept { return set_; }
+  VkDescriptorSet handle() const noexcept { return set_.get(); }
 
   // `offset` must be a multiple of minStorageBufferOffsetAlignment
   // (minUniformBufferOffsetAlignment for uniform buffers); checked here.
@@ -41,11 +38,15 @@ class DescriptorSet {
   void write_buffer(std::uint32_t binding, VkDescriptorType type, const Buffer& buffer,
                     VkDeviceSize offset, VkDeviceSize range, VkDeviceSize alignment);
   void write_texel(std::uint32_t binding, VkDescriptorType type, const BufferView& view);
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  // `write` carries the descriptor's info; the rest is filled in here.
+  void update(std::uint32_t binding, VkDescriptorType type, VkWriteDescriptorSet write);
+  struct Free {
+    void operator()(PoolParent<VkDescriptorPool> parent, VkDescriptorSet set) const noexcept {
+      // vkFreeDescriptorSets only returns VK_SUCCESS; nothing to report.
+      (void)vkFreeDescriptorSets(parent.device, parent.pool, 1, &set);
+    }
+  };
+  Owner<VkDescriptorSet, PoolParent<VkDescriptorPool>, Free> set_;
   VkDeviceSize storage_alignment_ = 1;
   VkDeviceSize uniform_alignment_ = 1;
   std::string name_;

@@ -10,7 +10,7 @@ namespace vkc {
 
 DescriptorSetLayout::DescriptorSetLayout(const Device& device, std::vector<Binding> bindings,
                                          std::string_view name)
-    : device_(device.handle()), bindings_(std::move(bindings)) {
+    : bindings_(std::move(bindings)) {
   std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
   for (const Binding& b : bindings_) {
     for (const VkDescriptorSetLayoutBinding& seen : vk_bindings) {
@@ -31,32 +31,10 @@ DescriptorSetLayout::DescriptorSetLayout(const Device& device, std::vector<Bindi
   info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
   info.bindingCount = static_cast<std::uint32_t>(vk_bindings.size());
   info.pBindings = vk_bindings.data();
-  check(vkCreateDescriptorSetLayout(device_, &info, nullptr, &layout_),
-        "vkCreateDescriptorSetLayout", "creating descriptor set layout '" + std::string(name) + "'");
-  device.set_name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, layout_, name);
-}
-
-DescriptorSetLayout::~DescriptorSetLayout() { destroy(); }
-
-DescriptorSetLayout::DescriptorSetLayout(DescriptorSetLayout&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      bindings_(std::move(other.bindings_)) {}
-
-DescriptorSetLayout& DescriptorSetLayout::operator=(DescriptorSetLayout&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    bindings_ = std::move(other.bindings_);
-  }
-  return *this;
-}
-
-void DescriptorSetLayout::destroy() noexcept {
-  if (layout_ == VK_NULL_HANDLE) return;
-  vkDestroyDescriptorSetLayout(device_, layout_, nullptr);
-  layout_ = VK_NULL_HANDLE;
+  layout_ = decltype(layout_)::create(device.handle(), vkCreateDescriptorSetLayout, info,
+                                      "vkCreateDescriptorSetLayout",
+                                      "creating descriptor set layout '" + std::string(name) + "'");
+  device.set_name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, handle(), name);
 }
 
 }  // namespace vkc

@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -23,20 +25,12 @@ class DescriptorSetLayout {
  public:
   DescriptorSetLayout() = default;
   DescriptorSetLayout(const Device& device, std::vector<Binding> bindings, std::string_view name);
-  ~DescriptorSetLayout();
-  DescriptorSetLayout(const DescriptorSetLayout&) = delete;
-  DescriptorSetLayout& operator=(const DescriptorSetLayout&) = delete;
-  DescriptorSetLayout(DescriptorSetLayout&& other) noexcept;
-  DescriptorSetLayout& operator=(DescriptorSetLayout&& other) noexcept;
 
-  VkDescriptorSetLayout handle() const noexcept { return layout_; }
+  VkDescriptorSetLayout handle() const noexcept { return layout_.get(); }
   const std::vector<Binding>& bindings() const noexcept { return bindings_; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout layout_ = VK_NULL_HANDLE;
+  Owner<VkDescriptorSetLayout, VkDevice, DestroyWith<vkDestroyDescriptorSetLayout>> layout_;
   std::vector<Binding> bindings_;
 };
 

@@ -26,40 +26,12 @@ Device::Device(const Instance& instance, const PhysicalDevice& physical)
   info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
-  check(vkCreateDevice(physical.handle, &info, nullptr, &device_), "vkCreateDevice",
-        "creating the logical device on " + physical.info.name);
-  vkGetDeviceQueue(device_, physical.compute_queue_family, 0, &queue_);
-  set_name(VK_OBJECT_TYPE_DEVICE, device_, "vkc device");
+  device_ = decltype(device_)::create_by(
+      {}, [&](VkDevice* out) { return vkCreateDevice(physical.handle, &info, nullptr, out); },
+      "vkCreateDevice", "creating the logical device on " + physical.info.name);
+  vkGetDeviceQueue(handle(), physical.compute_queue_family, 0, &queue_);
+  set_name(VK_OBJECT_TYPE_DEVICE, handle(), "vkc device");
   set_name(VK_OBJECT_TYPE_QUEUE, queue_, "vkc compute queue");
-}
-
-Device::~Device() { destroy(); }
-
-Device::Device(Device&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      queue_(std::exchange(other.queue_, VK_NULL_HANDLE)),
-      physical_(std::move(other.physical_)),
-      debug_utils_(other.debug_utils_) {}
-
-Device& Device::operator=(Device&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    queue_ = std::exchange(other.queue_, VK_NULL_HANDLE);
-    physical_ = std::move(other.physical_);
-    debug_utils_ = other.debug_utils_;
-  }
-  return *this;
-}
-
-void Device::destroy() noexcept {
-  if (device_ == VK_NULL_HANDLE) return;
-  // Objects still executing would be destroyed under the GPU's feet; the
-  // result is ignored because a destructor has nobody to report to.
-  (void)vkDeviceWaitIdle(device_);
-  vkDestroyDevice(device_, nullptr);
-  device_ = VK_NULL_HANDLE;
-  queue_ = VK_NULL_HANDLE;
 }
 
 std::uint32_t Device::timestamp_valid_bits() const noexcept {
@@ -81,7 +53,7 @@ void Device::submit(const CommandBuffer& commands, const Fence& fence,
 }
 
 void Device::wait_idle(std::string_view purpose) const {
-  check(vkDeviceWaitIdle(device_), "vkDeviceWaitIdle", "waiting for " + std::string(purpose));
+  check(vkDeviceWaitIdle(handle()), "vkDeviceWaitIdle", "waiting for " + std::string(purpose));
 }
 
 }  // namespace vkc

@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/debug_utils.h"
+#include "vk/owner.h"
 #include "vk/physical_device.h"
 
 namespace vkc {
@@ -22,14 +23,9 @@ class Device {
  public:
   Device() = default;
   Device(const Instance& instance, const PhysicalDevice& physical);
-  ~Device();
-  Device(const Device&) = delete;
-  Device& operator=(const Device&) = delete;
-  Device(Device&& other) noexcept;
-  Device& operator=(Device&& other) noexcept;
 
-  VkDevice handle() const noexcept { return device_; }
-  VkQueue queue() const noexcept { return queue_; }
+  VkDevice handle() const noexcept { return device_.get(); }
+  VkQueue queue() const noexcept { return device_ ? queue_ : VK_NULL_HANDLE; }
   std::uint32_t queue_family() const noexcept { return physical_.compute_queue_family; }
   const PhysicalDevice& physical() const noexcept { return physical_; }
   const VkPhysicalDeviceLimits& limits() const noexcept { return physical_.properties.limits; }
@@ -41,7 +37,7 @@ class Device {
   // capture tools); no-op without the extension.
   template <typename Handle>
   void set_name(VkObjectType type, Handle handle, std::string_view name) const noexcept {
-    debug_utils_.set_object_name(device_, type, handle_bits(handle), name);
+    debug_utils_.set_object_name(device_.get(), type, handle_bits(handle), name);
   }
 
   // Submits one recorded command buffer to the compute queue; `fence` is
@@ -50,9 +46,15 @@ class Device {
   void wait_idle(std::string_view purpose) const;
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
+  struct Destroy {
+    void operator()(NoParent, VkDevice device) const noexcept {
+      // Objects still executing would be destroyed under the GPU's feet; the
+      // result is ignored because a destructor has nobody to report to.
+      (void)vkDeviceWaitIdle(device);
+      vkDestroyDevice(device, nullptr);
+    }
+  };
+  Owner<VkDevice, NoParent, Destroy> device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   PhysicalDevice physical_;
   DebugUtils debug_utils_;

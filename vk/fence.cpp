@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <utility>
 
 #include "vk/device.h"
 #include "vk/error.h"
@@ -10,42 +9,19 @@
 
 namespace vkc {
 
-Fence::Fence(const Device& device, std::string_view name, bool signaled)
-    : device_(device.handle()), name_(name) {
+Fence::Fence(const Device& device, std::string_view name, bool signaled) : name_(name) {
   VkFenceCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
   info.flags = signaled ? VK_FENCE_CREATE_SIGNALED_BIT : 0;
-  check(vkCreateFence(device_, &info, nullptr, &fence_), "vkCreateFence",
-        "creating fence '" + name_ + "'");
-  device.set_name(VK_OBJECT_TYPE_FENCE, fence_, name_);
-}
-
-Fence::~Fence() { destroy(); }
-
-Fence::Fence(Fence&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      fence_(std::exchange(other.fence_, VK_NULL_HANDLE)),
-      name_(std::move(other.name_)) {}
-
-Fence& Fence::operator=(Fence&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    fence_ = std::exchange(other.fence_, VK_NULL_HANDLE);
-    name_ = std::move(other.name_);
-  }
-  return *this;
-}
-
-void Fence::destroy() noexcept {
-  if (fence_ == VK_NULL_HANDLE) return;
-  vkDestroyFence(device_, fence_, nullptr);
-  fence_ = VK_NULL_HANDLE;
+  fence_ = Owned::create(device.handle(), vkCreateFence, info, "vkCreateFence",
+                         "creating fence '" + name_ + "'");
+  device.set_name(VK_OBJECT_TYPE_FENCE, fence_.get(), name_);
 }
 
 void Fence::wait(std::string_view purpose, std::chrono::nanoseconds timeout) const {
   const auto ns = static_cast<std::uint64_t>(timeout.count() < 0 ? 0 : timeout.count());
-  VkResult result = vkWaitForFences(device_, 1, &fence_, VK_TRUE, ns);
+  const VkFence fence = handle();
+  VkResult result = vkWaitForFences(device(), 1, &fence, VK_TRUE, ns);
   std::string what = "waiting on fence '" + name_ + "' for " + std::string(purpose);
   if (result == VK_SUCCESS && testing::consume_device_loss()) {
     result = VK_ERROR_DEVICE_LOST;
@@ -62,14 +38,15 @@ void Fence::wait(std::string_view purpose, std::chrono::nanoseconds timeout) con
 }
 
 bool Fence::is_signaled() const {
-  const VkResult result = vkGetFenceStatus(device_, fence_);
+  const VkResult result = vkGetFenceStatus(device(), handle());
   if (result == VK_NOT_READY) return false;
   check(result, "vkGetFenceStatus", "polling fence '" + name_ + "'");
   return true;
 }
 
 void Fence::reset() {
-  check(vkResetFences(device_, 1, &fence_), "vkResetFences", "resetting fence '" + name_ + "'");
+  const VkFence fence = handle();
+  check(vkResetFences(device(), 1, &fence), "vkResetFences", "resetting fence '" + name_ + "'");
 }
 
 }  // namespace vkc

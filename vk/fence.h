@@ -8,6 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -19,13 +21,8 @@ class Fence {
  public:
   Fence() = default;
   Fence(const Device& device, std::string_view name, bool signaled = false);
-  ~Fence();
-  Fence(const Fence&) = delete;
-  Fence& operator=(const Fence&) = delete;
-  Fence(Fence&& other) noexcept;
-  Fence& operator=(Fence&& other) noexcept;
 
-  VkFence handle() const noexcept { return fence_; }
+  VkFence handle() const noexcept { return fence_.get(); }
 
   // Throws kTimeout after `timeout`, kDeviceLost if the device was lost.
   void wait(std::string_view purpose, std::chrono::nanoseconds timeout = kDefaultFenceTimeout) const;
@@ -33,10 +30,10 @@ class Fence {
   void reset();
 
  private:
-  void destroy() noexcept;
+  using Owned = Owner<VkFence, VkDevice, DestroyWith<vkDestroyFence>>;
+  VkDevice device() const noexcept { return fence_.parent(); }
 
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  Owned fence_;
   std::string name_;
 };
 

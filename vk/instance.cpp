@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
-#include <utility>
 
 #include "vk/enumerate.h"
 #include "vk/error.h"
@@ -36,12 +35,8 @@ bool validation_layer_installed() {
   });
 }
 
-}  // namespace
-
-Instance::Instance(const InstanceOptions& options) : state_(std::make_unique<MessengerState>()) {
-  state_->on_message = options.on_message;
-  state_->log = options.log;
-
+// The loader's version, capped at 1.3; 1.1 at least or vkc::Error(kNotFound).
+std::uint32_t choose_api_version() {
   std::uint32_t loader_version = VK_API_VERSION_1_0;
   check(vkEnumerateInstanceVersion(&loader_version), "vkEnumerateInstanceVersion",
         "querying the Vulkan loader version");
@@ -49,152 +44,159 @@ Instance::Instance(const InstanceOptions& options) : state_(std::make_unique<Mes
     fail(ErrorKind::kNotFound,
          "the Vulkan loader supports only " + version_string(loader_version) + "; 1.1 is required");
   }
-  api_version_ = std::min<std::uint32_t>(loader_version, VK_API_VERSION_1_3);
+  return std::min<std::uint32_t>(loader_version, VK_API_VERSION_1_3);
+}
 
-  std::vector<const char*> layers;
-  if (options.validation != Validation::kOff) {
-    if (validation_layer_installed()) {
-      layers.push_back(kValidationLayerName);
-    } else if (options.validation == Validation::kRequired) {
-      fail(ErrorKind::kNotFound, std::string("validation layer ") + kValidationLayerName +
-                                     " is required but not installed (Debian/Ubuntu: "
-                                     "vulkan-validationlayers)");
-    } else {
-      log_line(options.log, std::string("warning: ") + kValidationLayerName +
-                                " not installed; running without validation");
-    }
+// The validation layer when asked for and installed (empty otherwise).
+std::vector<const char*> choose_layers(const InstanceOptions& options) {
+  if (options.validation == Validation::kOff) return {};
+  if (validation_layer_installed()) return {kValidationLayerName};
+  if (options.validation == Validation::kRequired) {
+    fail(ErrorKind::kNotFound, std::string("validation layer ") + kValidationLayerName +
+                                   " is required but not installed (Debian/Ubuntu: "
+                                   "vulkan-validationlayers)");
   }
-  validation_enabled_ = !layers.empty();
+  log_line(options.log, std::string("warning: ") + kValidationLayerName +
+                            " not installed; running without validation");
+  return {};
+}
 
-  auto extensions = instance_extensions(nullptr);
-  if (validation_enabled_) {
+// Debug utils, portability enumeration and validation features, each when
+// the loader (or the enabled layer) offers it.
+Instance::Extensions choose_extensions(bool validation_enabled, bool want_sync_validation) {
+  auto available = instance_extensions(nullptr);
+  if (validation_enabled) {
     const auto layer_extensions = instance_extensions(kValidationLayerName);
-    extensions.insert(extensions.end(), layer_extensions.begin(), layer_extensions.end());
+    available.insert(available.end(), layer_extensions.begin(), layer_extensions.end());
   }
-  std::vector<const char*> enabled;
-  const bool debug_utils = has_extension(extensions, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  if (debug_utils) enabled.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  VkInstanceCreateFlags flags = 0;
-  if (has_extension(extensions, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+  Instance::Extensions out;
+  out.debug_utils = has_extension(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  if (out.debug_utils) out.enabled.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  if (has_extension(available, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
     // Lets MoltenVK-style portability drivers be listed at all.
-    enabled.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
-    flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
+    out.enabled.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+    out.flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
   }
-  const bool sync_validation = validation_enabled_ && options.synchronization_validation &&
-                               has_extension(extensions, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
-  if (sync_validation) enabled.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+  out.sync_validation = validation_enabled && want_sync_validation &&
+                        has_extension(available, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+  if (out.sync_validation) out.enabled.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+  return out;
+}
 
-  VkDebugUtilsMessengerCreateInfoEXT messenger_info{};
-  messenger_info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-  messenger_info.pfnUserCallback = &Instance::on_debug_message;
-  messenger_info.pUserData = state_.get();
+// Warnings and errors of every type, to `callback` with `user_data`.
+VkDebugUtilsMessengerCreateInfoEXT messenger_info(PFN_vkDebugUtilsMessengerCallbackEXT callback,
+                                                  void* user_data) {
+  VkDebugUtilsMessengerCreateInfoEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = callback;
+  info.pUserData = user_data;
+  return info;
+}
 
+}  // namespace
+
+Instance::Instance(const InstanceOptions& options) : live_(std::make_unique<Live>()) {
+  live_->state.on_message = options.on_message;
+  live_->state.log = options.log;
+  live_->api_version = choose_api_version();
+  const std::vector<const char*> layers = choose_layers(options);
+  live_->validation_enabled = !layers.empty();
+  const Extensions extensions =
+      choose_extensions(live_->validation_enabled, options.synchronization_validation);
+  const VkDebugUtilsMessengerCreateInfoEXT messages =
+      messenger_info(&Instance::on_debug_message, &live_->state);
+
+  live_->instance = create_instance(options.application_name, live_->api_version, layers,
+                                    extensions, messages);
+  const VkInstance instance = live_->instance.get();
+
+  live_->debug_utils = DebugUtils(instance, extensions.debug_utils, options.on_object_name);
+  if (extensions.debug_utils) live_->messenger = create_messenger(instance, messages);
+  log_line(options.log, "instance: Vulkan " + version_string(live_->api_version) + ", validation " +
+                            (live_->validation_enabled ? "on" : "off") +
+                            (extensions.sync_validation ? " (+synchronization)" : "") +
+                            ", debug utils " + (extensions.debug_utils ? "on" : "off"));
+}
+
+Instance::InstanceOwner Instance::create_instance(
+    const std::string& application_name, std::uint32_t api_version,
+    const std::vector<const char*>& layers, const Extensions& extensions,
+    const VkDebugUtilsMessengerCreateInfoEXT& messages) {
+  VkApplicationInfo app{};
+  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  app.pApplicationName = application_name.c_str();
+  app.pEngineName = "vkc";
+  app.apiVersion = api_version;
+
+  VkInstanceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  info.flags = extensions.flags;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.enabled.size());
+  info.ppEnabledExtensionNames = extensions.enabled.data();
+  // Chained so that messages raised inside vkCreateInstance/vkDestroyInstance
+  // are seen too; without the loader's general chatter there ("Found no
+  // drivers!"), which the error raised below already says in words.
+  VkDebugUtilsMessengerCreateInfoEXT creation_messages = messages;
+  creation_messages.messageType &= ~static_cast<VkDebugUtilsMessageTypeFlagsEXT>(
+      VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT);
   const VkValidationFeatureEnableEXT sync_feature =
       VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
   VkValidationFeaturesEXT features{};
   features.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT;
   features.enabledValidationFeatureCount = 1;
   features.pEnabledValidationFeatures = &sync_feature;
-
-  VkApplicationInfo app{};
-  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
-  app.pApplicationName = options.application_name.c_str();
-  app.pEngineName = "vkc";
-  app.apiVersion = api_version_;
-
-  VkInstanceCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
-  info.flags = flags;
-  info.pApplicationInfo = &app;
-  info.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
-  info.ppEnabledLayerNames = layers.data();
-  info.enabledExtensionCount = static_cast<std::uint32_t>(enabled.size());
-  info.ppEnabledExtensionNames = enabled.data();
-  // Chained so that messages raised inside vkCreateInstance/vkDestroyInstance
-  // are seen too; without the loader's general chatter there ("Found no
-  // drivers!"), which the error raised below already says in words.
-  VkDebugUtilsMessengerCreateInfoEXT creation_messenger = messenger_info;
-  creation_messenger.messageType &= ~static_cast<VkDebugUtilsMessageTypeFlagsEXT>(
-      VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT);
-  if (debug_utils) {
-    info.pNext = &creation_messenger;
-    if (sync_validation) creation_messenger.pNext = &features;
+  if (extensions.debug_utils) {
+    info.pNext = &creation_messages;
+    if (extensions.sync_validation) creation_messages.pNext = &features;
   }
-  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult created = vkCreateInstance(&info, nullptr, &instance);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
     throw Error(ErrorKind::kNotFound, created,
                 describe_failure(created, "vkCreateInstance", "creating the Vulkan instance") +
                     ": no Vulkan driver found (lavapipe: mesa-vulkan-drivers)");
   }
-  check(created, "vkCreateInstance", "creating the Vulkan " + version_string(api_version_) + " instance");
-
-  debug_utils_ = DebugUtils(instance_, debug_utils, options.on_object_name);
-  if (debug_utils) {
-    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    if (!create) {
-      destroy();
-      fail(ErrorKind::kNotFound, "vkCreateDebugUtilsMessengerEXT is missing despite VK_EXT_debug_utils");
-    }
-    messenger_info.pNext = nullptr;
-    const VkResult r = create(instance_, &messenger_info, nullptr, &messenger_);
-    if (r != VK_SUCCESS) destroy();
-    check(r, "vkCreateDebugUtilsMessengerEXT", "creating the validation message hook");
-  }
-  log_line(options.log, "instance: Vulkan " + version_string(api_version_) + ", validation " +
-                            (validation_enabled_ ? "on" : "off") +
-                            (sync_validation ? " (+synchronization)" : "") + ", debug utils " +
-                            (debug_utils ? "on" : "off"));
+  check(created, "vkCreateInstance", "creating the Vulkan " + version_string(api_version) + " instance");
+  return {{}, instance};
 }
 
-Instance::~Instance() { destroy(); }
-
-Instance::Instance(Instance&& other) noexcept
-    : instance_(std::exchange(other.instance_, VK_NULL_HANDLE)),
-      messenger_(std::exchange(other.messenger_, VK_NULL_HANDLE)),
-      api_version_(other.api_version_),
-      validation_enabled_(other.validation_enabled_),
-      debug_utils_(std::exchange(other.debug_utils_, DebugUtils())),
-      state_(std::move(other.state_)) {}
-
-Instance& Instance::operator=(Instance&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    instance_ = std::exchange(other.instance_, VK_NULL_HANDLE);
-    messenger_ = std::exchange(other.messenger_, VK_NULL_HANDLE);
-    api_version_ = other.api_version_;
-    validation_enabled_ = other.validation_enabled_;
-    debug_utils_ = std::exchange(other.debug_utils_, DebugUtils());
-    state_ = std::move(other.state_);
+Instance::MessengerOwner Instance::create_messenger(
+    VkInstance instance, const VkDebugUtilsMessengerCreateInfoEXT& info) {
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+  if (!create) {
+    fail(ErrorKind::kNotFound, "vkCreateDebugUtilsMessengerEXT is missing despite VK_EXT_debug_utils");
   }
-  return *this;
+  return MessengerOwner::create(instance, create, info, "vkCreateDebugUtilsMessengerEXT", "creating the validation message hook");
 }
 
-void Instance::destroy() noexcept {
-  if (messenger_ != VK_NULL_HANDLE) {
-    auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy_messenger) destroy_messenger(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
-  if (instance_ != VK_NULL_HANDLE) {
-    vkDestroyInstance(instance_, nullptr);
-    instance_ = VK_NULL_HANDLE;
-  }
+void Instance::DestroyMessenger::operator()(VkInstance instance,
+                                            VkDebugUtilsMessengerEXT messenger) const noexcept {
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+  if (destroy) destroy(instance, messenger, nullptr);
+}
+
+const DebugUtils& Instance::debug_utils() const noexcept {
+  static const DebugUtils kNone;
+  return live_ ? live_->debug_utils : kNone;
 }
 
 std::uint64_t Instance::message_count() const noexcept {
-  return state_ ? state_->count.load() : 0;
+  return live_ ? live_->state.count.load() : 0;
 }
 
 const LogSink& Instance::log() const noexcept {
   static const LogSink kStderr;
-  return state_ ? state_->log : kStderr;
+  return live_ ? live_->state.log : kStderr;
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Instance::on_debug_message(

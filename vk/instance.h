@@ -14,6 +14,7 @@
 
 #include "vk/debug_utils.h"
 #include "vk/log.h"
+#include "vk/owner.h"
 
 namespace vkc {
 
@@ -48,19 +49,22 @@ class Instance {
  public:
   Instance() = default;
   explicit Instance(const InstanceOptions& options);
-  ~Instance();
-  Instance(const Instance&) = delete;
-  Instance& operator=(const Instance&) = delete;
-  Instance(Instance&& other) noexcept;
-  Instance& operator=(Instance&& other) noexcept;
 
-  VkInstance handle() const noexcept { return instance_; }
-  std::uint32_t api_version() const noexcept { return api_version_; }
-  bool validation_enabled() const noexcept { return validation_enabled_; }
-  const DebugUtils& debug_utils() const noexcept { return debug_utils_; }
+  VkInstance handle() const noexcept { return live_ ? live_->instance.get() : VK_NULL_HANDLE; }
+  std::uint32_t api_version() const noexcept { return live_ ? live_->api_version : 0; }
+  bool validation_enabled() const noexcept { return live_ && live_->validation_enabled; }
+  const DebugUtils& debug_utils() const noexcept;
   // Warnings and errors seen by the messenger so far (0 without debug utils).
   std::uint64_t message_count() const noexcept;
   const LogSink& log() const noexcept;
+
+  // The instance extensions chosen from what the loader and layer offer.
+  struct Extensions {
+    std::vector<const char*> enabled;
+    VkInstanceCreateFlags flags = 0;
+    bool debug_utils = false;
+    bool sync_validation = false;
+  };
 
  private:
   struct MessengerState {
@@ -71,16 +75,36 @@ class Instance {
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(
       VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
       const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data);
-  void destroy() noexcept;
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-  std::uint32_t api_version_ = 0;
-  bool validation_enabled_ = false;
-  DebugUtils debug_utils_;
-  // On the heap so that the messenger's user-data pointer survives moves;
-  // released only after vkDestroyInstance, whose messages it still receives.
-  std::unique_ptr<MessengerState> state_;
+  struct DestroyInstance {
+    void operator()(NoParent, VkInstance instance) const noexcept { vkDestroyInstance(instance, nullptr); }
+  };
+  struct DestroyMessenger {
+    void operator()(VkInstance instance, VkDebugUtilsMessengerEXT messenger) const noexcept;
+  };
+  using InstanceOwner = Owner<VkInstance, NoParent, DestroyInstance>;
+  using MessengerOwner = Owner<VkDebugUtilsMessengerEXT, VkInstance, DestroyMessenger>;
+  static InstanceOwner create_instance(const std::string& application_name,
+                                       std::uint32_t api_version,
+                                       const std::vector<const char*>& layers,
+                                       const Extensions& extensions,
+                                       const VkDebugUtilsMessengerCreateInfoEXT& messages);
+  static MessengerOwner create_messenger(VkInstance instance,
+                                         const VkDebugUtilsMessengerCreateInfoEXT& info);
+  // What lives and dies with the VkInstance, declared in the reverse of the
+  // order it must go in: the messenger before the instance (its child), the
+  // state after it (vkDestroyInstance still reports through it). On the heap,
+  // so that the messenger's user-data pointer survives moves of the Instance
+  // and a move-assignment drops the old one whole, in that order.
+  struct Live {
+    MessengerState state;
+    InstanceOwner instance;
+    MessengerOwner messenger;
+    std::uint32_t api_version = 0;
+    bool validation_enabled = false;
+    DebugUtils debug_utils;
+  };
+  std::unique_ptr<Live> live_;
 };
 
 }  // namespace vkc

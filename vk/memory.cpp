@@ -30,7 +30,7 @@ std::optional<std::uint32_t> find_memory_type(const VkPhysicalDeviceMemoryProper
 
 DeviceMemory::DeviceMemory(const Device& device, const VkMemoryRequirements& requirements,
                            MemoryKind kind, std::string_view name)
-    : device_(device.handle()), size_(requirements.size) {
+    : size_(requirements.size) {
   const std::string what = "allocating " + std::to_string(requirements.size) + " bytes of " +
                            memory_kind_name(kind) + " memory for '" + std::string(name) + "'";
   const VkPhysicalDeviceMemoryProperties& properties = device.physical().memory;
@@ -58,43 +58,14 @@ DeviceMemory::DeviceMemory(const Device& device, const VkMemoryRequirements& req
   info.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = *type;
-  check(vkAllocateMemory(device_, &info, nullptr, &memory_), "vkAllocateMemory", what + heap);
-  device.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, memory_, name);
+  memory_ = decltype(memory_)::create(device.handle(), vkAllocateMemory, info, "vkAllocateMemory",
+                                      what + heap);
+  device.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, handle(), name);
 
   if (kind == MemoryKind::kHostVisible) {
-    const VkResult r = vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_);
-    if (r != VK_SUCCESS) destroy();
-    check(r, "vkMapMemory", "mapping the memory of '" + std::string(name) + "'");
+    check(vkMapMemory(device.handle(), handle(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory",
+          "mapping the memory of '" + std::string(name) + "'");
   }
-}
-
-DeviceMemory::~DeviceMemory() { destroy(); }
-
-DeviceMemory::DeviceMemory(DeviceMemory&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
-      size_(std::exchange(other.size_, 0)),
-      memory_type_(other.memory_type_),
-      mapped_(std::exchange(other.mapped_, nullptr)) {}
-
-DeviceMemory& DeviceMemory::operator=(DeviceMemory&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
-    size_ = std::exchange(other.size_, 0);
-    memory_type_ = other.memory_type_;
-    mapped_ = std::exchange(other.mapped_, nullptr);
-  }
-  return *this;
-}
-
-void DeviceMemory::destroy() noexcept {
-  if (memory_ == VK_NULL_HANDLE) return;
-  if (mapped_) vkUnmapMemory(device_, memory_);
-  vkFreeMemory(device_, memory_, nullptr);
-  memory_ = VK_NULL_HANDLE;
-  mapped_ = nullptr;
 }
 
 }  // namespace vkc

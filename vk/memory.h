@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -38,22 +40,16 @@ class DeviceMemory {
   // also when vkc::testing::fail_next_allocations() asked for it.
   DeviceMemory(const Device& device, const VkMemoryRequirements& requirements, MemoryKind kind,
                std::string_view name);
-  ~DeviceMemory();
-  DeviceMemory(const DeviceMemory&) = delete;
-  DeviceMemory& operator=(const DeviceMemory&) = delete;
-  DeviceMemory(DeviceMemory&& other) noexcept;
-  DeviceMemory& operator=(DeviceMemory&& other) noexcept;
 
-  VkDeviceMemory handle() const noexcept { return memory_; }
+  VkDeviceMemory handle() const noexcept { return memory_.get(); }
   VkDeviceSize size() const noexcept { return size_; }
   std::uint32_t memory_type() const noexcept { return memory_type_; }
-  void* mapped() const noexcept { return mapped_; }  // nullptr unless host-visible.
+  // nullptr unless host-visible (and once moved from).
+  void* mapped() const noexcept { return memory_ ? mapped_ : nullptr; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  // vkFreeMemory also unmaps (Vulkan spec, vkFreeMemory).
+  Owner<VkDeviceMemory, VkDevice, DestroyWith<vkFreeMemory>> memory_;
   VkDeviceSize size_ = 0;
   std::uint32_t memory_type_ = 0;
   void* mapped_ = nullptr;

@@ -11,7 +11,7 @@ namespace vkc {
 
 PipelineLayout::PipelineLayout(const Device& device, const DescriptorSetLayout& set_layout,
                                std::uint32_t push_constant_bytes, std::string_view name)
-    : device_(device.handle()), push_constant_bytes_(push_constant_bytes) {
+    : push_constant_bytes_(push_constant_bytes) {
   const std::uint32_t limit = device.limits().maxPushConstantsSize;
   if (push_constant_bytes % 4 != 0 || push_constant_bytes > limit) {
     fail(ErrorKind::kInvalidArgument, "pipeline layout '" + std::string(name) + "': " +
@@ -27,32 +27,10 @@ PipelineLayout::PipelineLayout(const Device& device, const DescriptorSetLayout& 
   info.pSetLayouts = &set;
   info.pushConstantRangeCount = push_constant_bytes > 0 ? 1 : 0;
   info.pPushConstantRanges = &range;
-  check(vkCreatePipelineLayout(device_, &info, nullptr, &layout_), "vkCreatePipelineLayout",
-        "creating pipeline layout '" + std::string(name) + "'");
-  device.set_name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout_, name);
-}
-
-PipelineLayout::~PipelineLayout() { destroy(); }
-
-PipelineLayout::PipelineLayout(PipelineLayout&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      push_constant_bytes_(std::exchange(other.push_constant_bytes_, 0)) {}
-
-PipelineLayout& PipelineLayout::operator=(PipelineLayout&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    push_constant_bytes_ = std::exchange(other.push_constant_bytes_, 0);
-  }
-  return *this;
-}
-
-void PipelineLayout::destroy() noexcept {
-  if (layout_ == VK_NULL_HANDLE) return;
-  vkDestroyPipelineLayout(device_, layout_, nullptr);
-  layout_ = VK_NULL_HANDLE;
+  layout_ = decltype(layout_)::create(device.handle(), vkCreatePipelineLayout, info,
+                                      "vkCreatePipelineLayout",
+                                      "creating pipeline layout '" + std::string(name) + "'");
+  device.set_name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, handle(), name);
 }
 
 }  // namespace vkc

@@ -7,6 +7,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class DescriptorSetLayout;
@@ -19,20 +21,12 @@ class PipelineLayout {
   // 4 no larger than maxPushConstantsSize (128 bytes guaranteed).
   PipelineLayout(const Device& device, const DescriptorSetLayout& set_layout,
                  std::uint32_t push_constant_bytes, std::string_view name);
-  ~PipelineLayout();
-  PipelineLayout(const PipelineLayout&) = delete;
-  PipelineLayout& operator=(const PipelineLayout&) = delete;
-  PipelineLayout(PipelineLayout&& other) noexcept;
-  PipelineLayout& operator=(PipelineLayout&& other) noexcept;
 
-  VkPipelineLayout handle() const noexcept { return layout_; }
+  VkPipelineLayout handle() const noexcept { return layout_.get(); }
   std::uint32_t push_constant_bytes() const noexcept { return push_constant_bytes_; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  Owner<VkPipelineLayout, VkDevice, DestroyWith<vkDestroyPipelineLayout>> layout_;
   std::uint32_t push_constant_bytes_ = 0;
 };
 

@@ -17,44 +17,16 @@ std::uint64_t valid_mask(std::uint32_t bits) {
 
 TimestampQueryPool::TimestampQueryPool(const Device& device, std::uint32_t count,
                                        std::string_view name)
-    : device_(device.handle()),
-      count_(count),
+    : count_(count),
       valid_bits_(device.timestamp_valid_bits()),
       period_ns_(device.limits().timestampPeriod) {
   VkQueryPoolCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = count;
-  check(vkCreateQueryPool(device_, &info, nullptr, &pool_), "vkCreateQueryPool",
-        "creating timestamp query pool '" + std::string(name) + "'");
-  device.set_name(VK_OBJECT_TYPE_QUERY_POOL, pool_, name);
-}
-
-TimestampQueryPool::~TimestampQueryPool() { destroy(); }
-
-TimestampQueryPool::TimestampQueryPool(TimestampQueryPool&& other) noexcept
-    : device_(std::exchange(other.device_, VK_NULL_HANDLE)),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
-      count_(std::exchange(other.count_, 0)),
-      valid_bits_(other.valid_bits_),
-      period_ns_(other.period_ns_) {}
-
-TimestampQueryPool& TimestampQueryPool::operator=(TimestampQueryPool&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    count_ = std::exchange(other.count_, 0);
-    valid_bits_ = other.valid_bits_;
-    period_ns_ = other.period_ns_;
-  }
-  return *this;
-}
-
-void TimestampQueryPool::destroy() noexcept {
-  if (pool_ == VK_NULL_HANDLE) return;
-  vkDestroyQueryPool(device_, pool_, nullptr);
-  pool_ = VK_NULL_HANDLE;
+  pool_ = decltype(pool_)::create(device.handle(), vkCreateQueryPool, info, "vkCreateQueryPool",
+                                  "creating timestamp query pool '" + std::string(name) + "'");
+  device.set_name(VK_OBJECT_TYPE_QUERY_POOL, handle(), name);
 }
 
 std::vector<std::uint64_t> TimestampQueryPool::read_ticks(std::uint32_t first,
@@ -68,7 +40,7 @@ std::vector<std::uint64_t> TimestampQueryPool::read_ticks(std::uint32_t first,
   std::vector<std::uint64_t> ticks(n);
   // No WAIT_BIT: waiting on a query that was never written can hang, so the
   // caller waits on the submission's fence first and we report VK_NOT_READY.
-  const VkResult result = vkGetQueryPoolResults(device_, pool_, first, n,
+  const VkResult result = vkGetQueryPoolResults(pool_.parent(), handle(), first, n,
                                                 n * sizeof(std::uint64_t), ticks.data(),
                                                 sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT);
   if (result == VK_NOT_READY) {

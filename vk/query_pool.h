@@ -10,6 +10,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -18,13 +20,8 @@ class TimestampQueryPool {
  public:
   TimestampQueryPool() = default;
   TimestampQueryPool(const Device& device, std::uint32_t count, std::string_view name);
-  ~TimestampQueryPool();
-  TimestampQueryPool(const TimestampQueryPool&) = delete;
-  TimestampQueryPool& operator=(const TimestampQueryPool&) = delete;
-  TimestampQueryPool(TimestampQueryPool&& other) noexcept;
-  TimestampQueryPool& operator=(TimestampQueryPool&& other) noexcept;
 
-  VkQueryPool handle() const noexcept { return pool_; }
+  VkQueryPool handle() const noexcept { return pool_.get(); }
   std::uint32_t count() const noexcept { return count_; }
   bool supported() const noexcept { return valid_bits_ > 0 && period_ns_ > 0.0f; }
   float period_ns() const noexcept { return period_ns_; }
@@ -37,10 +34,7 @@ class TimestampQueryPool {
   std::optional<double> elapsed_ns(std::uint32_t begin, std::uint32_t end) const;
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkQueryPool pool_ = VK_NULL_HANDLE;
+  Owner<VkQueryPool, VkDevice, DestroyWith<vkDestroyQueryPool>> pool_;
   std::uint32_t count_ = 0;
   std::uint32_t valid_bits_ = 0;
   float period_ns_ = 0.0f;

@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owner.h"
+
 namespace vkc {
 
 class Device;
@@ -18,20 +20,12 @@ class ShaderModule {
   ShaderModule() = default;
   // `spirv` is the array from the generated header, e.g. ShaderModule(device, axpby_spv, "axpby").
   ShaderModule(const Device& device, std::span<const std::uint32_t> spirv, std::string_view name);
-  ~ShaderModule();
-  ShaderModule(const ShaderModule&) = delete;
-  ShaderModule& operator=(const ShaderModule&) = delete;
-  ShaderModule(ShaderModule&& other) noexcept;
-  ShaderModule& operator=(ShaderModule&& other) noexcept;
 
-  VkShaderModule handle() const noexcept { return module_; }
+  VkShaderModule handle() const noexcept { return module_.get(); }
   const std::string& name() const noexcept { return name_; }
 
  private:
-  void destroy() noexcept;
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkShaderModule module_ = VK_NULL_HANDLE;
+  Owner<VkShaderModule, VkDevice, DestroyWith<vkDestroyShaderModule>> module_;
   std::string name_;
 };
 
