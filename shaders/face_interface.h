@@ -1,7 +1,10 @@
 // The one source of truth for the face shaders' interface, read by GLSL
 // (through glslang's -I) and by C++ (src/backend/vulkan/): descriptor
 // bindings, specialization-constant ids, the push-constant block and the
-// record layouts, with static_asserts on the C++ mirror.
+// record layouts, with static_asserts on the C++ mirror. The C++ side's table
+// of every binding's descriptor type, texel format and GLSL name, from which
+// the layouts, pool sizes and views are derived, is face_bindings.h; a test
+// (tests/shaders) checks it against each compiled shader.
 //
 // Every shader uses the same descriptor set layout (set 0), so one
 // descriptor set per tracker stage serves all of them. Everything read per

@@ -1,13 +1,24 @@
 #include "backend/vulkan/binding_sets.h"
 
+#include "face_bindings.h"
 #include "face_interface.h"
 
+#include <stdexcept>
 #include <string>
 
 namespace face::vulkan {
 namespace {
 
 constexpr std::uint32_t kMaxStages = 4;
+
+// Room for one set per stage of every binding in the table.
+std::vector<VkDescriptorPoolSize> pool_sizes() {
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (VkDescriptorType type : {shaders::kUniformTexel, shaders::kStorageTexel, shaders::kStorageBuffer}) {
+    if (const std::uint32_t n = shaders::binding_count(type)) sizes.push_back({type, n * kMaxStages});
+  }
+  return sizes;
+}
 
 }  // namespace
 
@@ -21,11 +32,7 @@ BindingSets::BindingSets(const vkc::Device& device, const FacePipelines& pipelin
       frames_(frames),
       call_(call),
       tag_(std::move(tag)),
-      pool_(device, kMaxStages,
-            {{VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 10 * kMaxStages},
-             {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, kMaxStages},
-             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8 * kMaxStages}},
-            "face descriptor pool (" + tag_ + ")") {}
+      pool_(device, kMaxStages, pool_sizes(), "face descriptor pool (" + tag_ + ")") {}
 
 std::vector<std::uint64_t> BindingSets::generations(int stage) const {
   const SfiKind sfi = streams_.stages().at(stage).sfi;
@@ -61,35 +68,51 @@ const vkc::DescriptorSet& BindingSets::get(int stage) {
   return s.set;
 }
 
+const GrowableBuffer& BindingSets::buffer_of(std::uint32_t binding, int stage) const {
+  switch (binding) {
+    case FACE_BINDING_MODEL:
+    case FACE_BINDING_MODEL_RW: return streams_.model(stage);
+    case FACE_BINDING_PATCH_MAPS:
+    case FACE_BINDING_MAPS_OUT: return call_.patch_maps;
+    case FACE_BINDING_FRAMES:
+    case FACE_BINDING_FRAME_WORDS: return frames_.buffer();
+    case FACE_BINDING_SLOTS: return call_.slots;
+    case FACE_BINDING_PIXELS: return streams_.pixels(streams_.stages().at(stage).sfi);
+    case FACE_BINDING_BIAS: return streams_.bias(stage);
+    case FACE_BINDING_PARTIALS: return call_.partials;
+    case FACE_BINDING_DELTAS: return call_.deltas;
+    case FACE_BINDING_WARP_OUT: return call_.warp_out;
+    case FACE_BINDING_PERSON: return geometry_.person();
+    case FACE_BINDING_MESH: return geometry_.mesh();
+    case FACE_BINDING_PATCH_TABLE: return geometry_.patch_table();
+    case FACE_BINDING_STATES: return call_.states;
+    case FACE_BINDING_BATCH: return call_.entries;
+    case FACE_BINDING_RESULTS: return call_.results;
+    case FACE_BINDING_CANDIDATE: return streams_.candidate(stage);
+  }
+  throw std::logic_error("binding " + std::to_string(binding) + " of the table has no buffer in BindingSets");
+}
+
+// Every binding of the table: a view in the table's format (the frames' in
+// the chosen layout's) for texel buffers, the whole buffer otherwise.
 void BindingSets::write(StageSet& s, int stage) {
   const std::string tag = " (stage " + std::to_string(stage) + ", " + tag_ + ")";
   s.views.clear();
-  s.views.reserve(11);
-  auto texels = [&](std::uint32_t binding, const GrowableBuffer& buffer, VkFormat format) {
-    s.views.emplace_back(device_, buffer.buffer(), format, buffer.name() + " texels" + tag);
-    s.set.write_uniform_texel_buffer(binding, s.views.back());
-  };
-  texels(FACE_BINDING_PIXELS, streams_.pixels(streams_.stages().at(stage).sfi), VK_FORMAT_R32_UINT);
-  texels(FACE_BINDING_MODEL, streams_.model(stage), VK_FORMAT_R32G32B32A32_SFLOAT);
-  texels(FACE_BINDING_PATCH_MAPS, call_.patch_maps, VK_FORMAT_R32G32B32A32_SFLOAT);
-  texels(FACE_BINDING_FRAMES, frames_.buffer(), frames_.texel_format());
-  texels(FACE_BINDING_FRAME_WORDS, frames_.buffer(), VK_FORMAT_R32_UINT);
-  texels(FACE_BINDING_SLOTS, call_.slots, VK_FORMAT_R32G32B32A32_UINT);
-  texels(FACE_BINDING_BIAS, streams_.bias(stage), VK_FORMAT_R32G32B32A32_SFLOAT);
-  texels(FACE_BINDING_PERSON, geometry_.person(), VK_FORMAT_R32G32B32A32_SFLOAT);
-  texels(FACE_BINDING_MESH, geometry_.mesh(), VK_FORMAT_R32G32B32A32_SFLOAT);
-  texels(FACE_BINDING_PATCH_TABLE, geometry_.patch_table(), VK_FORMAT_R32G32B32A32_SFLOAT);
-  s.views.emplace_back(device_, streams_.model(stage).buffer(), VK_FORMAT_R32_SFLOAT,
-                       streams_.model(stage).name() + " storage texels" + tag);
-  s.set.write_storage_texel_buffer(FACE_BINDING_MODEL_RW, s.views.back());
-  s.set.write_storage_buffer(FACE_BINDING_PARTIALS, call_.partials.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_DELTAS, call_.deltas.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_WARP_OUT, call_.warp_out.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_MAPS_OUT, call_.patch_maps.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_STATES, call_.states.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_BATCH, call_.entries.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_RESULTS, call_.results.buffer());
-  s.set.write_storage_buffer(FACE_BINDING_CANDIDATE, streams_.candidate(stage).buffer());
+  s.views.reserve(shaders::binding_count(shaders::kUniformTexel) + shaders::binding_count(shaders::kStorageTexel));
+  for (const shaders::BindingSpec& b : shaders::kFaceBindings) {
+    const GrowableBuffer& buffer = buffer_of(b.binding, stage);
+    if (b.type == shaders::kStorageBuffer) {
+      s.set.write_storage_buffer(b.binding, buffer.buffer());
+      continue;
+    }
+    const VkFormat format = b.format == shaders::kFramesFormat ? frames_.texel_format() : b.format;
+    s.views.emplace_back(device_, buffer.buffer(), format, buffer.name() + " " + std::string(b.name) + tag);
+    if (b.type == shaders::kStorageTexel) {
+      s.set.write_storage_texel_buffer(b.binding, s.views.back());
+    } else {
+      s.set.write_uniform_texel_buffer(b.binding, s.views.back());
+    }
+  }
 }
 
 }  // namespace face::vulkan

@@ -41,6 +41,8 @@ class BindingSets {
     std::vector<std::uint64_t> generations;  // of the buffers it was written with
   };
   std::vector<std::uint64_t> generations(int stage) const;
+  // What binding `binding` of `stage`'s set shows.
+  const GrowableBuffer& buffer_of(std::uint32_t binding, int stage) const;
   void write(StageSet& s, int stage);
 
   const vkc::Device& device_;

@@ -1,5 +1,6 @@
 #include "backend/vulkan/face_pipelines.h"
 
+#include "face_bindings.h"
 #include "face_interface.h"
 
 #include <stdexcept>
@@ -9,21 +10,11 @@
 namespace face::vulkan {
 namespace {
 
-constexpr VkDescriptorType kTexel = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-constexpr VkDescriptorType kStorageTexel = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-
+// The set layout, straight from the binding table.
 std::vector<vkc::Binding> face_bindings() {
-  return {{FACE_BINDING_MODEL, kTexel},      {FACE_BINDING_MODEL_RW, kStorageTexel},
-          {FACE_BINDING_PATCH_MAPS, kTexel}, {FACE_BINDING_FRAMES, kTexel},
-          {FACE_BINDING_SLOTS, kTexel},      {FACE_BINDING_BIAS, kTexel},
-          {FACE_BINDING_PARTIALS, kStorage}, {FACE_BINDING_DELTAS, kStorage},
-          {FACE_BINDING_WARP_OUT, kStorage}, {FACE_BINDING_PIXELS, kTexel},
-          {FACE_BINDING_FRAME_WORDS, kTexel}, {FACE_BINDING_PERSON, kTexel},
-          {FACE_BINDING_MESH, kTexel},       {FACE_BINDING_PATCH_TABLE, kTexel},
-          {FACE_BINDING_MAPS_OUT, kStorage}, {FACE_BINDING_STATES, kStorage},
-          {FACE_BINDING_BATCH, kStorage},    {FACE_BINDING_RESULTS, kStorage},
-          {FACE_BINDING_CANDIDATE, kStorage}};
+  std::vector<vkc::Binding> out;
+  for (const shaders::BindingSpec& b : shaders::kFaceBindings) out.push_back({b.binding, b.type});
+  return out;
 }
 
 std::array<vkc::ShaderModule, shaders::kKernelCount> make_modules(const vkc::Device& device) {
@@ -42,7 +33,6 @@ FacePipelines::FacePipelines(const vkc::Device& device, std::uint32_t workgroup_
       set_layout_(device, face_bindings(), "face set layout"),
       layout_(device, set_layout_, sizeof(shaders::FacePush), "face pipeline layout"),
       modules_(make_modules(device)) {
-  static_assert(FACE_BINDING_COUNT == 19, "face_bindings() lists every binding");
   if (frame_layout == FrameLayout::kAuto) throw std::invalid_argument("the pipelines need a chosen frame layout");
 }
 
