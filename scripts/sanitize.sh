@@ -12,7 +12,7 @@ Configures build-asan/ with g++ -fsanitize=address,undefined
 -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g, assertions on and
 -Wno-maybe-uninitialized (GCC's false positives under ASan), builds every
 target and runs `ctest -j 2` there with LP_NUM_THREADS=1.
-Extra arguments go to ctest, e.g. `scripts/sanitize.sh -R vk_` .
+Extra arguments go to ctest, e.g. `scripts/sanitize.sh -R vk/` .
 
 Leaks inside the uninstrumented Vulkan loader, its layers, lavapipe and LLVM
 are suppressed by tests/sanitizers/lsan.supp (with dlclose made a no-op by

@@ -46,6 +46,7 @@ echo "tsan.sh: built in $((built - start)) s" >&2
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 regex="^($(IFS='|'; echo "${tests[*]}"))\$"
 status=0
-ctest --test-dir "$build" -j 2 --output-on-failure -R "$regex" "${ctest_args[@]}" || status=$?
+# Every test of those executables: ctest labels each test with its executable's name.
+ctest --test-dir "$build" -j 2 --output-on-failure -L "$regex" "${ctest_args[@]}" || status=$?
 echo "tsan.sh: tests in $((SECONDS - built)) s, $((SECONDS - start)) s in all" >&2
 exit "$status"

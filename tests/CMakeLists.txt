@@ -1,16 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One ctest entry per test executable; lavapipe kept to one thread per process
-# so that `ctest -j` scales on small CI machines.
+# One ctest entry per test, named <folder>/<Suite>.<Test> (e.g.
+# vk/RaiiTest.DeviceAndInstanceMove), listed when ctest runs (PRE_TEST: the
+# build never runs a test executable). Each runs in its own process, so a
+# fixture built once per executable is built once per test: keep such setup
+# cheap or cached (tests/src/test_data.h). Each test is labelled with its
+# executable's name (`ctest -L tracker_test`). lavapipe is kept to one thread per
+# process so that `ctest -j` scales on small CI machines.
 function(cca_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main cca_warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} cca_test_main cca_test_support cca_warnings)
   target_compile_definitions(${name} PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
+  get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  gtest_discover_tests(${name} TEST_PREFIX "${folder}/" DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" LABELS ${name})
 endfunction()
+
+add_subdirectory(support)
 
 # Every test folder, in dependency order (backend reuses vk's fixture). The
 # cache variable only picks some; empty means all, so that a new folder is

@@ -7,8 +7,8 @@ if(NOT TARGET vkc_test_support)
   target_include_directories(vkc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/vk)
 endif()
 
-add_library(backend_test_support STATIC backend_test_fixture.cpp face_scene.cpp synthetic_face.cpp)
-target_link_libraries(backend_test_support PUBLIC facevk facesynth vkc_test_support GTest::gtest PRIVATE cca_warnings)
+add_library(backend_test_support STATIC backend_test_fixture.cpp synthetic_face.cpp)
+target_link_libraries(backend_test_support PUBLIC facevk facesynth cca_test_scene vkc_test_support GTest::gtest PRIVATE cca_warnings)
 target_include_directories(backend_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/src)
 target_compile_definitions(backend_test_support PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
 

@@ -9,6 +9,7 @@
 #include "backend_test_fixture.h"
 #include "face_scene.h"
 #include "synthetic_face.h"
+#include "matchers.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -107,10 +108,8 @@ TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
       ASSERT_TRUE(want[s].state.allFinite());
       EXPECT_NE(want[s].state, batch[s].start) << "the iterations moved b";
       const float scale = 1.0f + want[s].state.cwiseAbs().maxCoeff();
-      EXPECT_LE((got[s].state - want[s].state).cwiseAbs().maxCoeff(), 1e-4f * scale)
-          << "frame " << frame << ", stream " << s << "\n"
-          << got[s].state.transpose() << "\n"
-          << want[s].state.transpose();
+      EXPECT_THAT(got[s].state, testing::MaxAbsDiffWithin(want[s].state, 1e-4f * scale))
+          << "frame " << frame << ", stream " << s;
       EXPECT_NEAR(got[s].stats.residual_sq, want[s].stats.residual_sq, 2e-3 * want[s].stats.residual_sq + 1e-3);
     }
   }

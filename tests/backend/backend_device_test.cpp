@@ -8,6 +8,7 @@
 #include "synthetic_face.h"
 #include "vk/error.h"
 #include "vk/testing.h"
+#include "matchers.h"
 
 #include <cstdlib>
 #include <optional>
@@ -118,7 +119,7 @@ TEST_F(FailureTest, AReplacedStreamUsesItsNewModel) {
   backend->solve(0, streams, both, on_device);
   cpu.solve(0, streams, both, on_cpu);
   for (int s = 0; s < 2; ++s)
-    EXPECT_LT((on_device[s] - on_cpu[s]).cwiseAbs().maxCoeff(), 1e-4) << "stream " << s;
+    EXPECT_THAT(on_device[s], testing::MaxAbsDiffWithin(on_cpu[s], 1e-4)) << "stream " << s;
   EXPECT_GT((on_cpu[0] - on_cpu[1]).cwiseAbs().maxCoeff(), 1e-3) << "the two models must differ for this to test anything";
   EXPECT_THROW(backend->replace_stream(2, retrained), std::out_of_range);
 }

@@ -8,6 +8,7 @@
 #include "face_scene.h"
 #include "synthetic_face.h"
 #include "track/stages.h"
+#include "matchers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -232,7 +233,7 @@ TEST_P(ShaderTest, ReferenceUpdatesMatchTheCpu) {
   cpu_.solve(0, streams_, m, want);
   vulkan_->solve(0, streams_, m, got);
   for (std::size_t s = 0; s < streams_.size(); ++s)
-    EXPECT_LE((got[s] - want[s]).cwiseAbs().maxCoeff(), kDeltaAbs) << repro("Δb after the update", int(s));
+    EXPECT_THAT(got[s], testing::MaxAbsDiffWithin(want[s], kDeltaAbs)) << repro("Δb after the update", int(s));
 }
 
 INSTANTIATE_TEST_SUITE_P(

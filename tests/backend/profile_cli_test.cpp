@@ -4,7 +4,7 @@
 // and asking for a profile of the CPU backend is one clear error line with
 // no file left behind.
 #include "../src/test_data.h"
-#include "../tools/tool_runner.h"
+#include "tool_runner.h"
 
 #include <nlohmann/json.hpp>
 

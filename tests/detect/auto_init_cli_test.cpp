@@ -2,7 +2,7 @@
 // detected face's frame-0 mesh lies near the truth; a video with no face fails
 // with one line on standard error, a non-zero exit and no output file.
 #include "../src/test_data.h"
-#include "../tools/tool_runner.h"
+#include "tool_runner.h"
 #include "detect/detector_choice.h"
 #include "io/track_csv.h"
 #include "io/video.h"

@@ -3,7 +3,7 @@
 // shifted by 10 pixels disagrees by 10 px over the eye-corner distance, and
 // bad inputs fail with one line and no output file.
 #include "../src/test_data.h"
-#include "../tools/tool_runner.h"
+#include "tool_runner.h"
 #include "detect/detector_choice.h"
 #include "io/track_csv.h"
 

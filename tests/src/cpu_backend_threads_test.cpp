@@ -9,6 +9,7 @@
 #include "synthetic_face.h"
 #include "test_data.h"
 #include "track/stages.h"
+#include "matchers.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -121,13 +122,6 @@ CpuBackendOptions options(int threads, CpuSimd simd) {
   return o;
 }
 
-float max_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  float out = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) out = std::max(out, std::abs(a[i] - b[i]));
-  return out;
-}
-
 // delta_tolerance 0 and reference_tolerance 0: bit for bit.
 void expect_same_outcome(const Outcome& a, const Outcome& b, float delta_tolerance, float reference_tolerance) {
   ASSERT_EQ(a.deltas.size(), b.deltas.size());
@@ -135,8 +129,7 @@ void expect_same_outcome(const Outcome& a, const Outcome& b, float delta_toleran
     for (int s = 0; s < kStreams; ++s) {
       const Eigen::VectorXf& da = a.deltas[call][s];
       const Eigen::VectorXf& db = b.deltas[call][s];
-      ASSERT_EQ(da.size(), db.size()) << "solve " << call << ", stream " << s;
-      EXPECT_LE((da - db).cwiseAbs().maxCoeff(), delta_tolerance) << "solve " << call << ", stream " << s;
+      EXPECT_THAT(da, testing::MaxAbsDiffWithin(db, delta_tolerance)) << "solve " << call << ", stream " << s;
     }
   for (int s = 0; s < kStreams; ++s) {
     EXPECT_EQ(a.stats[s].valid, b.stats[s].valid) << "stream " << s;
@@ -146,7 +139,7 @@ void expect_same_outcome(const Outcome& a, const Outcome& b, float delta_toleran
   }
   ASSERT_EQ(a.references.size(), b.references.size());
   for (std::size_t k = 0; k < a.references.size(); ++k)
-    EXPECT_LE(max_abs_difference(a.references[k], b.references[k]), reference_tolerance) << "reference " << k;
+    EXPECT_THAT(a.references[k], testing::MaxAbsDiffWithin(b.references[k], reference_tolerance)) << "reference " << k;
 }
 
 const Outcome& scalar_reference() {
@@ -209,7 +202,7 @@ TEST(CpuBackendThreads, AnErrorOnAWorkerReachesTheCaller) {
   // The backend still works, and gives what the scalar reference gives.
   backend.solve(0, streams, pointers(maps, streams), deltas);
   for (int s = 0; s < kStreams; ++s)
-    EXPECT_LE((deltas[s] - scalar_reference().deltas[0][s]).cwiseAbs().maxCoeff(), 1e-4f) << "stream " << s;
+    EXPECT_THAT(deltas[s], testing::MaxAbsDiffWithin(scalar_reference().deltas[0][s], 1e-4f)) << "stream " << s;
 }
 
 TEST(CpuBackendThreads, RejectsMismatchedBatchesAndRepeatedStreams) {

@@ -7,6 +7,7 @@
 #include "model/face_geometry.h"
 #include "track/landmark_map.h"
 #include "track/landmark_sequence_fit.h"
+#include "matchers.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +73,7 @@ TEST(LandmarkSequenceFit, ExactPointsOfTheMeanFaceGiveItBack) {
   EXPECT_LT(fit.rms_px, 0.5f);  // the animation prior's pull on the jaw
   for (int f = 0; f < 10; ++f)
     // Pitch is weakly held by 2-D points, so the motion prior moves it a little.
-    EXPECT_LT((fit.states[f].head<3>() - face.states[f].head<3>()).cwiseAbs().maxCoeff(), 1.0f) << "frame " << f;
+    EXPECT_THAT(fit.states[f].head<3>(), testing::MaxAbsDiffWithin(face.states[f].head<3>(), 1.0f)) << "frame " << f;
 }
 
 TEST(LandmarkSequenceFit, AnotherShapeIsFollowedAsFarAsThePriorLets) {

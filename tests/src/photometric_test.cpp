@@ -9,6 +9,7 @@
 #include "track/photometric.h"
 #include "track/photometric_backend.h"
 #include "track/tracker.h"
+#include "matchers.h"
 
 #include <gtest/gtest.h>
 
@@ -199,7 +200,7 @@ TEST(PhotometricTracking, PrototypeBackendWithoutABasisIsTheScalarCpuBackend) {
                     std::make_unique<PhotometricCpuBackend>(layouts, testing::candide(), PhotometricBackendOptions{}));
   for (int f = 0; f < 3; ++f) {
     const TrackedFrame a = reference.track(frame.brighter), b = prototype.track(frame.brighter);
-    EXPECT_LT((a.state - b.state).cwiseAbs().maxCoeff(), 1e-4f) << "frame " << f;
+    EXPECT_THAT(a.state, testing::MaxAbsDiffWithin(b.state, 1e-4f)) << "frame " << f;
     EXPECT_NEAR(a.normalized_residual, b.normalized_residual, 1e-5f);
   }
 }

@@ -1,8 +1,5 @@
 // The tracker on rendered frames whose true state is known exactly.
-#include "model/mesh_orientation.h"
-#include "synth/face_renderer.h"
-#include "synth/face_texture.h"
-#include "synth/texture_space.h"
+#include "face_scene.h"
 #include "test_data.h"
 #include "test_scoring.h"
 #include "track/init_fit.h"
@@ -17,40 +14,14 @@
 namespace face {
 namespace {
 
-class Scene {
+// The rendered face of tests/support, 360×288, texture seed 3.
+class Scene : public testing::FaceScene {
  public:
-  Scene() : geometry_(testing::candide(), {}), camera_(Camera::default_for(360, 288)) {
-    const auto space = synth::TextureSpace::for_model(testing::candide());
-    renderer_ = std::make_unique<synth::FaceRenderer>(outward_triangles(testing::candide()),
-                                                      synth::procedural_face_texture(testing::candide(), space, 3),
-                                                      synth::texture_coords(testing::candide(), space));
-    background_.create(288, 360, CV_8UC3);
-    cv::RNG rng(4);
-    rng.fill(background_, cv::RNG::UNIFORM, 40, 200);
-    cv::GaussianBlur(background_, background_, {0, 0}, 3.0);
-  }
-
-  cv::Mat grey_at(const State& b) const {
-    cv::Mat frame = background_.clone();
-    std::vector<Vec3> in_camera;
-    geometry_.vertices_in_camera(b, in_camera);
-    renderer_->render(in_camera, camera_, frame);
-    cv::Mat grey;
-    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-    return grey;
-  }
-
+  Scene() : FaceScene(cv::Size(360, 288), 3) {}
   // Mean vertex distance between two states, as a fraction of the face width on screen.
-  double vertex_error(const State& a, const State& b) const { return testing::vertex_error(geometry_, camera_, a, b); }
-
-  const FaceGeometry& geometry() const { return geometry_; }
-  const Camera& camera() const { return camera_; }
-
- private:
-  FaceGeometry geometry_;
-  Camera camera_;
-  std::unique_ptr<synth::FaceRenderer> renderer_;
-  cv::Mat background_;
+  double vertex_error(const State& a, const State& b) const {
+    return testing::vertex_error(geometry(), camera(), a, b);
+  }
 };
 
 State start_state() {

@@ -12,6 +12,7 @@
 #include "sfi/warp_avx2.h"
 #include "track/sfi_sampler.h"
 #include "test_data.h"
+#include "matchers.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -137,14 +138,8 @@ std::vector<float> some_reference(int n) {
 void expect_same_warp(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, const std::string& what) {
   const Warped ref = scalar_warp(layout, maps, frame), simd = avx2_warp(layout, maps, frame);
   EXPECT_EQ(simd.count, ref.count) << what;
-  int mask_mismatches = 0;
-  float max_abs = 0;
-  for (int i = 0; i < layout.pixel_count(); ++i) {
-    mask_mismatches += simd.valid[i] != ref.valid[i];
-    max_abs = std::max(max_abs, std::abs(simd.x[i] - ref.x[i]));
-  }
-  EXPECT_EQ(mask_mismatches, 0) << what;
-  EXPECT_LE(max_abs, kMaxAbsDifference) << what;
+  EXPECT_THAT(simd.valid, ::testing::ContainerEq(ref.valid)) << what;
+  EXPECT_THAT(simd.x, testing::MaxAbsDiffWithin(ref.x, kMaxAbsDifference)) << what;
 
   const std::vector<float> x_ref = some_reference(layout.pixel_count());
   const ResidualSums expected = scalar_sums(ref, x_ref);

@@ -5,58 +5,26 @@
 #include "io/init_json.h"
 #include "io/track_csv.h"
 #include "io/video.h"
+#include "tool_runner.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace face {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ToolRun;
 
-struct ToolRun {
-  int status = -1;
-  std::string err, out;
-};
-
-class CcaSynthCli : public ::testing::Test {
+class CcaSynthCli : public testing::ToolTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cca_synth_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   ToolRun run(const std::string& arguments) const {
-    const fs::path err = dir_ / "stderr.txt", out = dir_ / "stdout.txt";
-    const std::string command = std::string("'") + CCA_SYNTH_EXE + "' --model '" + testing::model_path() + "' " +
-                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    ToolRun r;
-    const int raw = std::system(command.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.err = slurp(err);
-    r.out = slurp(out);
-    fs::remove(err);
-    fs::remove(out);
-    return r;
-  }
-
-  static std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return ToolTest::run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' " + arguments);
   }
 
   static int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
@@ -66,8 +34,6 @@ class CcaSynthCli : public ::testing::Test {
     for ([[maybe_unused]] const auto& e : fs::recursive_directory_iterator(folder)) ++n;
     return n;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CcaSynthCli, HelpExitsZero) {

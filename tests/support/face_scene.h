@@ -1,8 +1,8 @@
 #pragma once
-// Synthetic frames for the backend tests, as tests/src/tracker_test.cpp
-// makes them: the procedurally textured Candide face (src/synth) over a
-// blurred-noise background, at any frame size; and the vertex error between
-// two states as a fraction of the face's on-screen width.
+// The one synthetic scene of the tests (tracker and backend tests): the
+// procedurally textured Candide face (src/synth) over a blurred-noise
+// background, at any frame size; and the vertex error between two states as
+// a fraction of the face's on-screen width.
 
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
