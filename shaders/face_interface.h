@@ -60,7 +60,7 @@
 #define FACE_BINDING_PERSON 11
 // Shared by all streams, RGBA32F: the tracked units' dense displacements
 // (unit k, vertex v at texel k·VERTEX_COUNT + v), then per unit its valid
-// range (lo, hi, 0, 0) at texel 9·VERTEX_COUNT + k (track/state_limits.h).
+// range (lo, hi, 0, 0) at texel 9·VERTEX_COUNT + k (train/state_limits.h).
 #define FACE_BINDING_MESH 12
 // Shared, RGBA32F, three texels per patch of every SFI (SFI s's patches from
 // texel SFI_TABLE_BASE_s): (v0 v1 v2 triangle) as exact floats,

@@ -49,7 +49,7 @@ void update_state(uint slot, uint stream) {
   }
   if ((pc.mode & FACE_STEP_UPDATE) != 0u) {
     for (uint k = 0u; k < pc.param_count; ++k) b[pc.param_first + k] -= delta(slot, stream, k);
-    // clamp_animation (track/state_limits.h): NaN stays NaN.
+    // clamp_animation (train/state_limits.h): NaN stays NaN.
     for (uint k = 0u; k < kAnimationUnits; ++k) {
       const vec2 range = texelFetch(mesh, int(kAnimationUnits * VERTEX_COUNT + k)).xy;
       const float v = b[kAnimationFirst + k];

@@ -1,39 +1,40 @@
 # The face tracker library: model, geometry, SFI warp, training, tracking and
-# the backends. Uses vk/ and cca/; neither of those uses it.
+# the backends. Uses vk/ and cca/; neither of those uses it. The folders and
+# the one way their includes run: docs/ARCHITECTURE.md (listed here bottom up).
 add_library(facetrack STATIC
-  backend/cpu_backend.cpp
-  backend/single_pass_batches.cpp
-  backend/cpu_backend_options.cpp
-  backend/thread_pool.cpp
-  backend/tracking_backend.cpp
-  eval/track_metrics.cpp
   geometry/pose.cpp
-  io/atomic_file.cpp
-  io/init_json.cpp
-  io/track_csv.cpp
-  io/video.cpp
   model/candide_model.cpp
   model/face_geometry.cpp
   model/mesh_orientation.cpp
   model/model_locator.cpp
   model/wfm_parser.cpp
+  io/atomic_file.cpp
+  io/init_json.cpp
+  io/track_csv.cpp
+  io/video.cpp
   sfi/patch_maps.cpp
   sfi/sfi_layout.cpp
+  sfi/sfi_sampler.cpp
   sfi/warp.cpp
   sfi/warp_avx2.cpp
-  track/init_fit.cpp
-  track/landmark_sequence_fit.cpp
+  train/photometric.cpp
+  train/stages.cpp
+  train/tracker_options.cpp
+  train/trained_face.cpp
+  train/training_grid.cpp
+  train/training_set.cpp
+  backend/cpu_backend.cpp
+  backend/cpu_backend_options.cpp
+  backend/single_pass_batches.cpp
+  backend/thread_pool.cpp
+  backend/tracking_backend.cpp
   track/loss_check.cpp
   track/multi_tracker.cpp
-  track/photometric.cpp
   track/photometric_backend.cpp
-  track/sfi_sampler.cpp
-  track/stages.cpp
   track/tracker.cpp
-  track/tracker_options.cpp
-  track/trained_face.cpp
-  track/training_set.cpp
-  track/training_grid.cpp
+  init/init_fit.cpp
+  init/landmark_sequence_fit.cpp
+  eval/track_metrics.cpp
 )
 target_include_directories(facetrack PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 # The AVX2 warp must round as the scalar reference does (same valid set, same

@@ -23,7 +23,7 @@ add_subdirectory(support)
 # Every test folder, in dependency order (backend reuses vk's fixture). The
 # cache variable only picks some; empty means all, so that a new folder is
 # never silently left out of an existing build directory.
-set(cca_test_folders vk cca shaders src synth tools backend detect api python install)
+set(cca_test_folders structure vk cca shaders src synth tools backend detect api python install)
 set(CCA_TEST_MODULES "" CACHE STRING "Test folders to build, e.g. \"cca;src\" (empty: all)")
 foreach(module ${cca_test_folders})
   if(CCA_TEST_MODULES STREQUAL "" OR module IN_LIST CCA_TEST_MODULES)

@@ -6,7 +6,7 @@
 // without a device is an error.
 
 #include "backend/tracking_backend.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <functional>
 #include <memory>

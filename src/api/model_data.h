@@ -3,7 +3,7 @@
 // from it once (shared by every Tracker on that model).
 
 #include "model/candide_model.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <memory>
 #include <string>

@@ -7,7 +7,7 @@
 #include "cca_tracker/options.h"
 #include "cca_tracker/start.h"
 #include "detect/auto_init.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include <memory>
 #include <optional>

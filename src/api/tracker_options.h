@@ -3,7 +3,7 @@
 // keep the tracker's defaults, which are cca-track's too).
 
 #include "cca_tracker/options.h"
-#include "track/tracker_options.h"
+#include "train/tracker_options.h"
 
 namespace cca_tracker::detail {
 

@@ -9,7 +9,7 @@
 #include "backend/host_frames.h"
 #include "backend/thread_pool.h"
 #include "backend/tracking_backend.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <array>
 #include <cstddef>

@@ -5,8 +5,8 @@
 // frame, with Δb from the backend's own solve.
 
 #include "backend/tracking_backend.h"
-#include "track/sfi_sampler.h"
-#include "track/state_limits.h"
+#include "sfi/sfi_sampler.h"
+#include "train/state_limits.h"
 
 #include <array>
 #include <cstdint>

@@ -20,7 +20,7 @@
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "sfi/patch_maps.h"
-#include "track/trained_face.h"
+#include "train/trained_face.h"
 
 #include <opencv2/core.hpp>
 

@@ -2,15 +2,15 @@
 // --init auto, and re-initialization after the tracker loses the face: detect
 // the face in a frame and fit the Candide model to it. With landmarks (dlib)
 // the 68 points go through resolve_init's landmarks68 fit (pose, shape and
-// animation units, track/landmark_map.h); with a box only (Haar) a frontal,
+// animation units, init/landmark_map.h); with a box only (Haar) a frontal,
 // neutral face is placed in the box (detect/box_pose.h).
 
 #include "detect/detector_choice.h"
 #include "detect/face_detector.h"
 #include "io/init_json.h"
 #include "model/candide_model.h"
-#include "track/init_fit.h"
-#include "track/landmark_sequence_fit.h"
+#include "init/init_fit.h"
+#include "init/landmark_sequence_fit.h"
 
 #include <opencv2/core.hpp>
 
@@ -55,7 +55,7 @@ class AutoInitializer {
   std::optional<AutoInit> initialize(const cv::Mat& frame, const InitSpec& known = {});
 
   // The face in frames[0], with the shape fitted to the landmarks of all of
-  // `frames` (the first frames of one video; track/landmark_sequence_fit.h).
+  // `frames` (the first frames of one video; init/landmark_sequence_fit.h).
   // Frames where the detector finds no face, or landmarks that fit badly
   // alone, are left out. Without landmarks (Haar) or with one frame it is
   // initialize(frames[0]). The camera is the contract's default for the frame.

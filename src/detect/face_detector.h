@@ -1,7 +1,7 @@
 #pragma once
 // What a face detector gives: the face's box in the image and, from detectors
 // that have a landmark model, the 68 iBUG 300-W landmarks (0-based order, as
-// INIT.json's landmarks68 and track/landmark_map.h). Pixel coordinates follow
+// INIT.json's landmarks68 and init/landmark_map.h). Pixel coordinates follow
 // geometry/camera.h (pixel centres at integers).
 
 #include <Eigen/Core>

@@ -5,7 +5,7 @@
 #include "model/mesh_orientation.h"
 #include "synth/face_renderer.h"
 #include "synth/paint.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -58,7 +58,7 @@ cv::Mat photo_texture_from_files(const CandideModel& model, const TextureSpace& 
     throw std::runtime_error("'" + init_json.string() + "' has neither vertices_2d nor landmarks68 to place the mesh on the photo");
   const cv::Mat image = read_photo(photo);
   if (init.vertices_2d) return photo_texture(model, space, image, *init.vertices_2d);
-  // The mesh the landmark fit puts on the photo (track/init_fit.h).
+  // The mesh the landmark fit puts on the photo (init/init_fit.h).
   InitialFace fitted;
   try {
     fitted = resolve_init(init, model, image.size());

@@ -20,7 +20,7 @@ cv::Mat photo_texture(const CandideModel& model, const TextureSpace& space, cons
                       const std::vector<Eigen::Vector2f>& vertices_in_photo);
 
 // Reads the photo and its INIT.json, whose vertices_2d place the mesh on the
-// photo, or else its landmarks68 through the landmark fit (track/init_fit.h).
+// photo, or else its landmarks68 through the landmark fit (init/init_fit.h).
 // Throws std::runtime_error with one clear line when either file is missing or
 // malformed, or the JSON has neither, or its landmarks cannot be fitted.
 cv::Mat photo_texture_from_files(const CandideModel& model, const TextureSpace& space,

@@ -9,7 +9,7 @@
 
 #include "geometry/camera.h"
 #include "track/tracked_frame.h"
-#include "track/tracker_options.h"
+#include "train/tracker_options.h"
 
 #include <opencv2/core.hpp>
 

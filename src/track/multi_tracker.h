@@ -13,7 +13,7 @@
 
 #include "backend/tracking_backend.h"
 #include "track/tracked_frame.h"
-#include "track/trained_face.h"
+#include "train/trained_face.h"
 
 #include <cmath>
 #include <functional>

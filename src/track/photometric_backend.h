@@ -1,14 +1,14 @@
 #pragma once
 // A CPU-only prototype backend for brightness normalization: the scalar
 // warp of sfi/warp.h, one thread, with a PhotometricBasis projected out of the
-// residual before r·G (track/photometric.h), and out of the residual that the
+// residual before r·G (train/photometric.h), and out of the residual that the
 // loss test and the reference update see. With both bases kNone it computes
 // what CpuBackend's scalar path does. It exists to measure whether the
 // normalization is worth porting to the other backends' kernels.
 
 #include "backend/single_pass_batches.h"
-#include "track/photometric.h"
-#include "track/sfi_sampler.h"
+#include "train/photometric.h"
+#include "sfi/sfi_sampler.h"
 
 #include <array>
 #include <memory>

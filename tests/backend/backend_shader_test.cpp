@@ -7,7 +7,7 @@
 #include "backend_test_fixture.h"
 #include "face_scene.h"
 #include "synthetic_face.h"
-#include "track/stages.h"
+#include "train/stages.h"
 #include "matchers.h"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 // or is skipped when CCA_ALLOW_NO_VULKAN=1.
 
 #include "backend/vulkan/vulkan_backend.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 #include "vk_test_fixture.h"
 
 #include <gtest/gtest.h>

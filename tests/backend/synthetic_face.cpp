@@ -1,6 +1,6 @@
 #include "synthetic_face.h"
 
-#include "track/stages.h"
+#include "train/stages.h"
 
 #include <random>
 

@@ -4,8 +4,8 @@
 // so the bias path is exercised), and x_ref sampled from a frame by the CPU
 // warp. Deterministic for the seed.
 
-#include "track/sfi_sampler.h"
-#include "track/trained_face.h"
+#include "sfi/sfi_sampler.h"
+#include "train/trained_face.h"
 
 #include <cstdint>
 

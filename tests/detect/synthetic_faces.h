@@ -6,7 +6,7 @@
 #include "geometry/camera.h"
 #include "model/face_state.h"
 #include "synth/scene.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>

@@ -8,7 +8,7 @@
 #include "sfi/warp_avx2.h"
 #include "synthetic_face.h"
 #include "test_data.h"
-#include "track/stages.h"
+#include "train/stages.h"
 #include "matchers.h"
 
 #include <gtest/gtest.h>

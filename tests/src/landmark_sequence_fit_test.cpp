@@ -5,8 +5,8 @@
 #include "test_data.h"
 #include "test_scoring.h"
 #include "model/face_geometry.h"
-#include "track/landmark_map.h"
-#include "track/landmark_sequence_fit.h"
+#include "init/landmark_map.h"
+#include "init/landmark_sequence_fit.h"
 #include "matchers.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Brightness changes in SFI space (track/photometric.h): the projection takes
+// Brightness changes in SFI space (train/photometric.h): the projection takes
 // out exactly the changes its basis spans and nothing else, training rows of
 // brightness changes carry a zero target, and a tracker trained or run with
 // them does not read a change of light as motion.
@@ -6,7 +6,7 @@
 #include "synth/sequence.h"
 #include "test_data.h"
 #include "test_scoring.h"
-#include "track/photometric.h"
+#include "train/photometric.h"
 #include "track/photometric_backend.h"
 #include "track/tracker.h"
 #include "matchers.h"

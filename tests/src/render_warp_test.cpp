@@ -9,7 +9,7 @@
 #include "synth/face_texture.h"
 #include "synth/texture_space.h"
 #include "test_data.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>

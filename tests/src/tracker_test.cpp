@@ -2,7 +2,7 @@
 #include "face_scene.h"
 #include "test_data.h"
 #include "test_scoring.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 #include "track/tracker.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The training data of each stage (track/training_set.h) and the G fitted on
+// The training data of each stage (train/training_set.h) and the G fitted on
 // it, on a rendered face: the AVX2 warp gives the scalar reference's training
 // set exactly, and the default (fast) regression solver gives the spectral
 // reference's G to float precision, predicting held-out states as well.
@@ -9,9 +9,9 @@
 #include "synth/scene.h"
 #include "synth/texture_space.h"
 #include "test_data.h"
-#include "track/sfi_sampler.h"
-#include "track/trained_face.h"
-#include "track/training_set.h"
+#include "sfi/sfi_sampler.h"
+#include "train/trained_face.h"
+#include "train/training_set.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>

@@ -10,7 +10,7 @@
 #include "cca/regression.h"
 #include "sfi/warp.h"
 #include "sfi/warp_avx2.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 #include "test_data.h"
 #include "matchers.h"
 

@@ -7,7 +7,7 @@
 #include "backend/cpu_backend.h"
 #include "synthetic_face.h"
 #include "test_data.h"
-#include "track/state_limits.h"
+#include "train/state_limits.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>

@@ -5,7 +5,7 @@
 #include "backend/cpu_backend.h"
 #include "backend/vulkan/vulkan_backend.h"
 #include "track/multi_tracker.h"
-#include "track/stages.h"
+#include "train/stages.h"
 
 #include <algorithm>
 #include <chrono>

@@ -7,7 +7,7 @@
 #include "backend/vulkan/shader_profile.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
-#include "track/tracker_options.h"
+#include "train/tracker_options.h"
 
 #include <opencv2/core.hpp>
 

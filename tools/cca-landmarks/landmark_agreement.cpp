@@ -1,6 +1,6 @@
 #include "landmark_agreement.h"
 
-#include "track/landmark_map.h"
+#include "init/landmark_map.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // How well a track's Candide points agree with dlib's 68 landmarks, frame by
-// frame, over the matched points of track/landmark_map.h. Every distance is
+// frame, over the matched points of init/landmark_map.h. Every distance is
 // divided by that frame's distance between dlib's outer eye corners
 // (landmarks 36 and 45), so 0.1 is a tenth of the eye-corner distance.
 

@@ -79,7 +79,7 @@ void write_agreement_csv(const std::string& path, const std::vector<face::FrameA
 
 int main(int argc, char** argv) {
   CLI::App app{"Runs dlib's face detector and 68-landmark predictor on every frame of VIDEO and compares the 49 "
-               "landmarks with a Candide counterpart (track/landmark_map.h) to the tracked vertices in TRACK.csv. "
+               "landmarks with a Candide counterpart (init/landmark_map.h) to the tracked vertices in TRACK.csv. "
                "Per frame: mean distance tracked-vs-dlib, with and without the jaw line, dlib's frame-to-frame "
                "jitter and the track's frame-to-frame motion of the same points, all divided by the distance between "
                "dlib's outer eye corners (landmarks 36 and 45); and dlib's eye opening (eye aspect ratio), for counting blinks."};

@@ -5,7 +5,7 @@
 #include "model/face_geometry.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>

@@ -8,7 +8,7 @@
 #include "backend/cpu_backend.h"
 #include "backend/thread_pool.h"
 #include "model/face_geometry.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 #include "sfi/warp_avx2.h"
 #include "track/tracker.h"
 

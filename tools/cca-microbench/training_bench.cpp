@@ -4,10 +4,10 @@
 #include "fixture.h"
 
 #include "cca/regression.h"
-#include "track/stages.h"
-#include "track/trained_face.h"
+#include "train/stages.h"
+#include "train/trained_face.h"
 #include "track/tracker.h"
-#include "track/training_set.h"
+#include "train/training_set.h"
 
 #include <benchmark/benchmark.h>
 

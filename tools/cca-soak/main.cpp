@@ -12,7 +12,7 @@
 #include "io/video.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 #include "track/multi_tracker.h"
 
 #include <chrono>

@@ -14,7 +14,7 @@
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
 #include "synth/overlay.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 #include "track/multi_tracker.h"
 #include "track/photometric_backend.h"
 

@@ -6,7 +6,7 @@
 
 #include "detect/auto_init.h"
 #include "model/candide_model.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include <opencv2/core.hpp>
 

@@ -6,8 +6,8 @@
 // buffers, so stream s of a stage starts at texel s · pixels · texels.
 
 #include "backend/vulkan/growable_buffer.h"
-#include "track/sfi_sampler.h"
-#include "track/trained_face.h"
+#include "sfi/sfi_sampler.h"
+#include "train/trained_face.h"
 
 #include <cstdint>
 #include <vector>

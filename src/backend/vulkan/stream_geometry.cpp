@@ -1,6 +1,6 @@
 #include "backend/vulkan/stream_geometry.h"
 
-#include "track/state_limits.h"
+#include "train/state_limits.h"
 
 #include <stdexcept>
 #include <string>

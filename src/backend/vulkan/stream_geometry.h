@@ -10,7 +10,7 @@
 #include "backend/vulkan/growable_buffer.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <array>
 #include <cstdint>

@@ -1,13 +1,13 @@
 #pragma once
 // The training data of one stage (paper section 3.2): the residuals
 // r = W(g(b0 + Δb), Y0) − x_ref of the perturbed states around b0 and their
-// Δb, one state per row. train_face (track/trained_face.h) fits G on it.
+// Δb, one state per row. train_face (train/trained_face.h) fits G on it.
 
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "sfi/warp.h"
-#include "track/stages.h"
-#include "track/tracker_options.h"
+#include "train/stages.h"
+#include "train/tracker_options.h"
 
 #include <Eigen/Core>
 

@@ -1,10 +1,10 @@
-#include "track/landmark_sequence_fit.h"
+#include "init/landmark_sequence_fit.h"
 
 #include "geometry/pose.h"
 #include "model/face_geometry.h"
-#include "track/landmark_map.h"
-#include "track/levenberg_marquardt.h"
-#include "track/state_limits.h"
+#include "init/landmark_map.h"
+#include "init/levenberg_marquardt.h"
+#include "train/state_limits.h"
 
 #include <Eigen/Dense>
 
@@ -179,7 +179,7 @@ LandmarkSequenceFit fit_landmark_sequence(std::span<const std::optional<std::vec
     used.push_back(static_cast<int>(k));
   }
 
-  // Each frame alone first (track/init_fit.h): frame 0 gives the shape, the
+  // Each frame alone first (init/init_fit.h): frame 0 gives the shape, the
   // others their pose and expression with that shape.
   InitSpec spec;
   spec.camera = camera;

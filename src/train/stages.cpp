@@ -1,4 +1,4 @@
-#include "track/stages.h"
+#include "train/stages.h"
 
 #include <numeric>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// Brightness changes in SFI space (options: track/photometric_options.h).
+// Brightness changes in SFI space (options: train/photometric_options.h).
 // Every SFI pixel shows one point of the neutral standard Candide face; its
 // model x and y over the face's half width and half height (u, v in about
 // [−1, 1]) place the gradients and bands of PhotometricBasis, the same way in
@@ -9,7 +9,7 @@
 #include "sfi/patch_maps.h"
 #include "sfi/sfi_layout.h"
 #include "sfi/warp.h"
-#include "track/photometric_options.h"
+#include "train/photometric_options.h"
 
 #include <Eigen/Core>
 
@@ -50,7 +50,7 @@ Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, cons
                                          std::span<const float> x_ref, int count, unsigned seed);
 
 // What training does per stage with these options (the hook in
-// track/trained_face.cpp). Safe to call from several threads at once.
+// train/trained_face.cpp). Safe to call from several threads at once.
 class BrightnessTraining {
  public:
   // The options' bases as basis_for(…, sfi) says.

@@ -6,9 +6,9 @@
 #include "cca/regression.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
-#include "track/sfi_sampler.h"
-#include "track/stages.h"
-#include "track/tracker_options.h"
+#include "sfi/sfi_sampler.h"
+#include "train/stages.h"
+#include "train/tracker_options.h"
 
 #include <opencv2/core.hpp>
 

@@ -4,7 +4,7 @@
 // frames 0..K−1 (e.g. the first second) by Levenberg-Marquardt, under
 // Gaussian priors:
 //   landmarks: each point's error over the face's width, divided by
-//     landmark_sigma and weighted as track/landmark_map.h says;
+//     landmark_sigma and weighted as init/landmark_map.h says;
 //   shape unit j: the rms displacement it gives the vertices it moves, over the
 //     face width, divided by shape_sigma — a prior on how far a person's face
 //     lies from Candide's mean face, in the same units as the landmark error,
@@ -25,7 +25,7 @@
 
 #include "geometry/camera.h"
 #include "model/candide_model.h"
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include <Eigen/Core>
 

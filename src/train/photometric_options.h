@@ -1,5 +1,5 @@
 #pragma once
-// How the tracker copes with brightness changes (track/photometric.h): the
+// How the tracker copes with brightness changes (train/photometric.h): the
 // residual x − x_ref reads a change of light as motion unless G is trained to
 // ignore it, or the change is taken out of the residual before r·G.
 

@@ -6,7 +6,7 @@
 // not use all combinations either). Deterministic for a given seed.
 
 #include "model/face_state.h"
-#include "track/state_limits.h"
+#include "train/state_limits.h"
 
 #include <span>
 #include <vector>

@@ -2,7 +2,7 @@
 // Turns an INIT.json into the tracker's starting point: the camera, the
 // person's shape units and the state b0. Fields given are used as they are;
 // missing ones are fitted by least squares (Levenberg-Marquardt) to
-// vertices_2d or landmarks68 (track/landmark_map.h), or default to 0.
+// vertices_2d or landmarks68 (init/landmark_map.h), or default to 0.
 
 #include "io/init_json.h"
 #include "model/candide_model.h"

@@ -1,4 +1,4 @@
-#include "track/sfi_sampler.h"
+#include "sfi/sfi_sampler.h"
 
 #include <stdexcept>
 

@@ -1,9 +1,9 @@
-#include "track/training_set.h"
+#include "train/training_set.h"
 
 #include "sfi/warp_avx2.h"
-#include "track/photometric.h"
-#include "track/sfi_sampler.h"
-#include "track/training_grid.h"
+#include "train/photometric.h"
+#include "sfi/sfi_sampler.h"
+#include "train/training_grid.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -35,7 +35,7 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
   const int m = static_cast<int>(deltas.size()), p = static_cast<int>(out.params.size());
   out.inputs.resize(m, n);
   out.outputs.resize(m, p);
-  // A brightness basis projected out of every residual (track/photometric.h)
+  // A brightness basis projected out of every residual (train/photometric.h)
   // takes the scalar warp; its zero-target rows come after the states'.
   const BrightnessTraining brightness(options.photometric, spec.sfi, layout, geometry.model());
   const bool project = options.photometric.normalize != PhotometricBasis::kNone;

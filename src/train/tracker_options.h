@@ -2,8 +2,8 @@
 // Everything that tunes the tracker, with the paper's values as defaults.
 
 #include "cca/options.h"
-#include "track/photometric_options.h"
-#include "track/state_limits.h"
+#include "train/photometric_options.h"
+#include "train/state_limits.h"
 
 namespace face {
 
@@ -40,7 +40,7 @@ struct TrackerOptions {
   bool train_invariance = true;
   int invariance_states = 120;  // states per other group (training time grows with their square)
   // Brightness changes: zero-target training rows and/or a basis projected
-  // out of every residual (track/photometric_options.h). Default: neither.
+  // out of every residual (train/photometric_options.h). Default: neither.
   PhotometricOptions photometric;
   // How G is regularized: A1 has far more columns than rows, so the plain fit
   // interpolates the training set; damping its small singular directions is

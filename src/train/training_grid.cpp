@@ -1,4 +1,4 @@
-#include "track/training_grid.h"
+#include "train/training_grid.h"
 
 #include <random>
 #include <stdexcept>

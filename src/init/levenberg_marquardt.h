@@ -1,6 +1,6 @@
 #pragma once
 // Levenberg-Marquardt for the small dense least-squares fits of the start
-// (track/init_fit.cpp, track/landmark_sequence_fit.cpp): minimizes ‖r(θ)‖²,
+// (init/init_fit.cpp, init/landmark_sequence_fit.cpp): minimizes ‖r(θ)‖²,
 // damping JᵀJ by λ·diag(JᵀJ). `residuals(θ)` returns r; `jacobian(θ, r)` its
 // Jacobian at θ. Stops after `iterations`, when no damping lowers the cost,
 // or when a step gains less than tolerance·max(1, ‖r‖²).

@@ -1,9 +1,9 @@
-#include "track/init_fit.h"
+#include "init/init_fit.h"
 
 #include "model/face_geometry.h"
-#include "track/landmark_map.h"
-#include "track/levenberg_marquardt.h"
-#include "track/state_limits.h"
+#include "init/landmark_map.h"
+#include "init/levenberg_marquardt.h"
+#include "train/state_limits.h"
 
 #include <Eigen/Dense>
 

@@ -1,7 +1,7 @@
-#include "track/tracker_options.h"
+#include "train/tracker_options.h"
 
-#include "track/stages.h"
-#include "track/training_grid.h"
+#include "train/stages.h"
+#include "train/training_grid.h"
 
 #include <stdexcept>
 #include <string>

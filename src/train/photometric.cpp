@@ -1,4 +1,4 @@
-#include "track/photometric.h"
+#include "train/photometric.h"
 
 #include <Eigen/Dense>
 

@@ -1,6 +1,6 @@
-#include "track/trained_face.h"
+#include "train/trained_face.h"
 
-#include "track/training_set.h"
+#include "train/training_set.h"
 
 #include <chrono>
 #include <stdexcept>
