@@ -42,22 +42,13 @@ done
 ((${#targets[@]})) || targets=(wfm init_json)
 
 cd "$(dirname "$0")/.."
+source scripts/lib/common.sh
 cxx="${CXX_FUZZ:-clang++}"
 
 # Debian 12: clang (14) plus the compiler-rt archives that hold libFuzzer and
 # the sanitizer runtimes.
 packages=(clang libclang-rt-dev nlohmann-json3-dev libeigen3-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "fuzz.sh: installing ${missing[*]}" >&2
-  SUDO=""
-  [[ $(id -u) -eq 0 ]] || SUDO=sudo
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+install_missing fuzz.sh "${packages[@]}"
 
 out=build-fuzz
 mkdir -p "$out/artifacts"

@@ -20,15 +20,8 @@ Environment:
 USAGE
 }
 
-build_only=0
-ctest_args=()
-for arg in "$@"; do
-  case "$arg" in
-    -h|--help) usage; exit 0 ;;
-    --build-only) build_only=1 ;;
-    *) ctest_args+=("$arg") ;;
-  esac
-done
+source "$(dirname "$0")/lib/common.sh"
+parse_build_and_ctest_args "$@"
 
 cd "$(dirname "$0")/.."
 build=build-tsan

@@ -44,13 +44,22 @@ void DebugUtils::set_object_name(VkDevice device, VkObjectType type, std::uint64
   }
 }
 
-void DebugUtils::begin_label(VkCommandBuffer cmd, std::string_view label) const {
-  if (!begin_label_) return;
+namespace {
+
+// Calls `record(cmd, &label_info)` with `label` as a NUL-terminated name.
+template <typename Record>
+void record_label(Record record, VkCommandBuffer cmd, std::string_view label) {
   const std::string label_z(label);
   VkDebugUtilsLabelEXT info{};
   info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT;
   info.pLabelName = label_z.c_str();
-  begin_label_(cmd, &info);
+  record(cmd, &info);
+}
+
+}  // namespace
+
+void DebugUtils::begin_label(VkCommandBuffer cmd, std::string_view label) const {
+  if (begin_label_) record_label(begin_label_, cmd, label);
 }
 
 void DebugUtils::end_label(VkCommandBuffer cmd) const {
@@ -58,12 +67,7 @@ void DebugUtils::end_label(VkCommandBuffer cmd) const {
 }
 
 void DebugUtils::insert_label(VkCommandBuffer cmd, std::string_view label) const {
-  if (!insert_label_) return;
-  const std::string label_z(label);
-  VkDebugUtilsLabelEXT info{};
-  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT;
-  info.pLabelName = label_z.c_str();
-  insert_label_(cmd, &info);
+  if (insert_label_) record_label(insert_label_, cmd, label);
 }
 
 }  // namespace vkc

@@ -20,6 +20,16 @@ namespace {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// What make_vulkan_backend throws with `o`; nothing when it succeeds.
+std::optional<vkc::Error> creation_error(const VulkanBackendOptions& o) {
+  try {
+    make_vulkan_backend(test_layouts(), o);
+  } catch (const vkc::Error& e) {
+    return e;
+  }
+  return std::nullopt;
+}
+
 using DeviceTest = VulkanBackendTest;
 
 TEST_F(DeviceTest, RunsOnLavapipeWithValidation) {
@@ -44,26 +54,20 @@ TEST_F(DeviceTest, NoDeviceIsAClearError) {
   const ScopedEnv driver("VK_DRIVER_FILES", "/nonexistent/cca_no_icd.json");
   VulkanBackendOptions o;  // no validation layer: it would complain about the missing driver
   o.log = [](std::string_view) {};
-  try {
-    make_vulkan_backend(test_layouts(), o);
-    FAIL() << "a backend without any Vulkan driver";
-  } catch (const vkc::Error& e) {
-    EXPECT_EQ(e.kind(), vkc::ErrorKind::kNotFound) << e.what();
-    EXPECT_TRUE(contains(e.what(), "no Vulkan device found")) << e.what();
-  }
+  const std::optional<vkc::Error> e = creation_error(o);
+  ASSERT_TRUE(e) << "a backend without any Vulkan driver";
+  EXPECT_EQ(e->kind(), vkc::ErrorKind::kNotFound) << e->what();
+  EXPECT_TRUE(contains(e->what(), "no Vulkan device found")) << e->what();
 }
 
 TEST_F(DeviceTest, AnUnknownDeviceIsAClearError) {
   VulkanBackendOptions o = options();
   o.device = "no-such-gpu";
-  try {
-    make_vulkan_backend(test_layouts(), o);
-    FAIL() << "a backend on a device that does not exist";
-  } catch (const vkc::Error& e) {
-    EXPECT_EQ(e.kind(), vkc::ErrorKind::kNotFound) << e.what();
-    EXPECT_TRUE(contains(e.what(), "no-such-gpu")) << e.what();
-    EXPECT_TRUE(contains(e.what(), "llvmpipe")) << "lists what is available: " << e.what();
-  }
+  const std::optional<vkc::Error> e = creation_error(o);
+  ASSERT_TRUE(e) << "a backend on a device that does not exist";
+  EXPECT_EQ(e->kind(), vkc::ErrorKind::kNotFound) << e->what();
+  EXPECT_TRUE(contains(e->what(), "no-such-gpu")) << e->what();
+  EXPECT_TRUE(contains(e->what(), "llvmpipe")) << "lists what is available: " << e->what();
 }
 
 TEST_F(DeviceTest, OptionsRejectNonsense) {

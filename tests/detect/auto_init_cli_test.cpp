@@ -20,11 +20,7 @@ class AutoInitCli : public testing::ToolTest {
   ToolRun track(const std::string& arguments) const {
     return run(CCA_TRACK_EXE, "--model '" + testing::model_path() + "' --backend cpu " + arguments);
   }
-  void make_sequence(int frames) {
-    const ToolRun r = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("seq") +
-                                             "' --frames " + std::to_string(frames) + " --seed 5");
-    ASSERT_EQ(r.status, 0) << r.err;
-  }
+  void make_sequence(int frames) const { ToolTest::make_sequence(CCA_SYNTH_EXE, testing::model_path(), frames); }
   // Frame-0 mesh of a track against the truth, in face widths.
   testing::MeshError frame0_error(const std::string& track_csv) const {
     const auto rows = read_track_csv(path(track_csv));

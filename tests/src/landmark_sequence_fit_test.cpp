@@ -1,4 +1,4 @@
-// The several-frame landmark fit (track/landmark_sequence_fit.h) on landmarks
+// The several-frame landmark fit (init/landmark_sequence_fit.h) on landmarks
 // made from a known face: exact points give back the face; noisy points give
 // a start closer to the truth with many frames than with one; frames without
 // landmarks are left out; bad input is refused.
@@ -54,14 +54,7 @@ struct KnownFace {
     std::vector<Eigen::Vector2f> a, b;
     fitted.vertices_in_image(face.state, camera, a);
     truth.vertices_in_image(states[0], camera, b);
-    float lo = b[0].x(), hi = lo;
-    double sum = 0;
-    for (size_t v = 0; v < a.size(); ++v) {
-      sum += (a[v] - b[v]).norm();
-      lo = std::min(lo, b[v].x());
-      hi = std::max(hi, b[v].x());
-    }
-    return sum / static_cast<double>(a.size()) / (hi - lo);
+    return testing::mean_point_error(a, b);
   }
 };
 

@@ -46,6 +46,15 @@ class ToolTest : public ::testing::Test {
     return r;
   }
 
+  // cca-synth's sequence of `frames` frames in path("seq") (video, truth,
+  // INIT.json), for the tests that track one; `extra` adds options.
+  void make_sequence(const std::string& synth_exe, const std::string& model, int frames,
+                     const std::string& extra = "--seed 5") const {
+    const ToolRun r = run(synth_exe, "--model '" + model + "' --out '" + path("seq") + "' --frames " +
+                                         std::to_string(frames) + " " + extra);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+
   // Files in the scratch folder other than the captured output.
   int file_count() const {
     int n = 0;

@@ -20,11 +20,7 @@ class CcaTrackCli : public testing::ToolTest {
     return run(CCA_TRACK_EXE, "--model '" + testing::model_path() + "' " + arguments);
   }
   // A short synthetic sequence in the scratch folder.
-  void make_sequence(int frames) {
-    const ToolRun r = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("seq") +
-                                             "' --frames " + std::to_string(frames) + " --seed 5");
-    ASSERT_EQ(r.status, 0) << r.err;
-  }
+  void make_sequence(int frames) const { ToolTest::make_sequence(CCA_SYNTH_EXE, testing::model_path(), frames); }
   static int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 };
 

@@ -23,10 +23,8 @@ using testing::ToolRun;
 class VideoInput : public testing::ToolTest {
  protected:
   // A short synthetic sequence in seq/ (video.mp4 for h264, video.avi for mjpeg).
-  void make_sequence(int frames, const std::string& codec) {
-    const ToolRun r = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("seq") +
-                                             "' --frames " + std::to_string(frames) + " --seed 3 --codec " + codec);
-    ASSERT_EQ(r.status, 0) << r.err;
+  void make_sequence(int frames, const std::string& codec) const {
+    ToolTest::make_sequence(CCA_SYNTH_EXE, testing::model_path(), frames, "--seed 3 --codec " + codec);
   }
   ToolRun track(const std::string& video, const std::string& out) const {
     return run(CCA_TRACK_EXE, "--model '" + testing::model_path() + "' '" + video + "' --init '" +

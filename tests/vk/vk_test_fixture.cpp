@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "vk/error.h"
+#include "vk/fence.h"
 #include "vk/physical_device.h"
 
 namespace vkc_test {
@@ -68,6 +69,13 @@ void VulkanTest::SetUp() {
   };
   device_.emplace(*instance_, vkc::select_physical_device(*instance_, selection));
   pool_.emplace(*device_, "test command pool");
+}
+
+void VulkanTest::run_and_wait(vkc::CommandBuffer& cmd, const std::string& what) {
+  cmd.end();
+  const vkc::Fence fence(device(), what + " done");
+  device().submit(cmd, fence, what);
+  fence.wait(what);
 }
 
 void VulkanTest::TearDown() {

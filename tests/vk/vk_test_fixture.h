@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vk/command_buffer.h"
 #include "vk/command_pool.h"
 #include "vk/device.h"
 #include "vk/instance.h"
@@ -50,6 +51,8 @@ class VulkanTest : public ::testing::Test {
   vkc::CommandPool& pool() { return *pool_; }
   MessageLog& messages() { return *messages_; }
   const std::vector<std::string>& log_lines() const { return log_lines_; }
+  // Ends the recording, submits it and waits for it to finish.
+  void run_and_wait(vkc::CommandBuffer& cmd, const std::string& what);
 
   std::shared_ptr<MessageLog> messages_ = std::make_shared<MessageLog>();
   std::vector<std::string> log_lines_;
