@@ -20,15 +20,8 @@ Environment:
 USAGE
 }
 
-build_only=0
-ctest_args=()
-for arg in "$@"; do
-  case "$arg" in
-    -h|--help) usage; exit 0 ;;
-    --build-only) build_only=1 ;;
-    *) ctest_args+=("$arg") ;;
-  esac
-done
+source "$(dirname "$0")/lib/common.sh"
+parse_build_and_ctest_args "$@"
 
 cd "$(dirname "$0")/.."
 build=build-tsan
@@ -46,6 +39,7 @@ echo "tsan.sh: built in $((built - start)) s" >&2
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 regex="^($(IFS='|'; echo "${tests[*]}"))\$"
 status=0
-ctest --test-dir "$build" -j 2 --output-on-failure -R "$regex" "${ctest_args[@]}" || status=$?
+# Every test of those executables: ctest labels each test with its executable's name.
+ctest --test-dir "$build" -j 2 --output-on-failure -L "$regex" "${ctest_args[@]}" || status=$?
 echo "tsan.sh: tests in $((SECONDS - built)) s, $((SECONDS - start)) s in all" >&2
 exit "$status"

@@ -1,7 +1,10 @@
 // The one source of truth for the face shaders' interface, read by GLSL
 // (through glslang's -I) and by C++ (src/backend/vulkan/): descriptor
 // bindings, specialization-constant ids, the push-constant block and the
-// record layouts, with static_asserts on the C++ mirror.
+// record layouts, with static_asserts on the C++ mirror. The C++ side's table
+// of every binding's descriptor type, texel format and GLSL name, from which
+// the layouts, pool sizes and views are derived, is face_bindings.h; a test
+// (tests/shaders) checks it against each compiled shader.
 //
 // Every shader uses the same descriptor set layout (set 0), so one
 // descriptor set per tracker stage serves all of them. Everything read per
@@ -57,7 +60,7 @@
 #define FACE_BINDING_PERSON 11
 // Shared by all streams, RGBA32F: the tracked units' dense displacements
 // (unit k, vertex v at texel k·VERTEX_COUNT + v), then per unit its valid
-// range (lo, hi, 0, 0) at texel 9·VERTEX_COUNT + k (track/state_limits.h).
+// range (lo, hi, 0, 0) at texel 9·VERTEX_COUNT + k (train/state_limits.h).
 #define FACE_BINDING_MESH 12
 // Shared, RGBA32F, three texels per patch of every SFI (SFI s's patches from
 // texel SFI_TABLE_BASE_s): (v0 v1 v2 triangle) as exact floats,

@@ -22,7 +22,7 @@
 
 #include "backend/tracking_backend.h"
 #include "track/tracked_frame.h"
-#include "track/trained_face.h"
+#include "train/trained_face.h"
 #include "track/training_workers.h"
 
 #include <cmath>

@@ -7,7 +7,7 @@
 // The destructor drops the jobs that have not started (their futures then
 // report a broken promise) and joins the threads after the running ones end.
 
-#include "track/trained_face.h"
+#include "train/trained_face.h"
 
 #include <condition_variable>
 #include <deque>

@@ -4,7 +4,7 @@
 // leaving the frame and coming back, one row per face and frame in frame
 // order, each face's mesh near its own truth.
 #include "../src/test_data.h"
-#include "../tools/tool_runner.h"
+#include "tool_runner.h"
 #include "io/track_csv.h"
 #include "synthetic_faces.h"
 

@@ -2,7 +2,7 @@ cca_add_test(model_test SOURCES model_test.cpp LIBS facetrack)
 cca_add_test(model_locator_test SOURCES model_locator_test.cpp LIBS facetrack)
 cca_add_test(geometry_test SOURCES geometry_test.cpp LIBS facetrack)
 cca_add_test(sfi_test SOURCES sfi_test.cpp LIBS facetrack)
-cca_add_test(tracker_test SOURCES tracker_test.cpp LIBS facetrack facesynth)
+cca_add_test(tracker_test SOURCES tracker_test.cpp LIBS cca_test_scene)
 cca_add_test(render_warp_test SOURCES render_warp_test.cpp LIBS facetrack facesynth)
 cca_add_test(init_json_test SOURCES init_json_test.cpp LIBS facetrack)
 cca_add_test(loss_recovery_test SOURCES loss_recovery_test.cpp LIBS facetrack facesynth)
@@ -23,7 +23,6 @@ cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp L
 cca_add_test(frame_source_test SOURCES frame_source_test.cpp LIBS facetrack)
 cca_add_test(track_output_test SOURCES track_output_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
 # Training beside tracking, and batches of some streams (tests/backend's FaceScene).
-cca_add_test(async_training_test SOURCES async_training_test.cpp
-             ${PROJECT_SOURCE_DIR}/tests/backend/face_scene.cpp LIBS facetrack facesynth)
-target_include_directories(async_training_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend ${CMAKE_CURRENT_SOURCE_DIR})
+cca_add_test(async_training_test SOURCES async_training_test.cpp LIBS cca_test_scene)
+target_include_directories(async_training_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 cca_add_test(track_jsonl_test SOURCES track_jsonl_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)

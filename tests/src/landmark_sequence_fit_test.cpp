@@ -1,12 +1,13 @@
-// The several-frame landmark fit (track/landmark_sequence_fit.h) on landmarks
+// The several-frame landmark fit (init/landmark_sequence_fit.h) on landmarks
 // made from a known face: exact points give back the face; noisy points give
 // a start closer to the truth with many frames than with one; frames without
 // landmarks are left out; bad input is refused.
 #include "test_data.h"
 #include "test_scoring.h"
 #include "model/face_geometry.h"
-#include "track/landmark_map.h"
-#include "track/landmark_sequence_fit.h"
+#include "init/landmark_map.h"
+#include "init/landmark_sequence_fit.h"
+#include "matchers.h"
 
 #include <gtest/gtest.h>
 
@@ -53,14 +54,7 @@ struct KnownFace {
     std::vector<Eigen::Vector2f> a, b;
     fitted.vertices_in_image(face.state, camera, a);
     truth.vertices_in_image(states[0], camera, b);
-    float lo = b[0].x(), hi = lo;
-    double sum = 0;
-    for (size_t v = 0; v < a.size(); ++v) {
-      sum += (a[v] - b[v]).norm();
-      lo = std::min(lo, b[v].x());
-      hi = std::max(hi, b[v].x());
-    }
-    return sum / static_cast<double>(a.size()) / (hi - lo);
+    return testing::mean_point_error(a, b);
   }
 };
 
@@ -72,7 +66,7 @@ TEST(LandmarkSequenceFit, ExactPointsOfTheMeanFaceGiveItBack) {
   EXPECT_LT(fit.rms_px, 0.5f);  // the animation prior's pull on the jaw
   for (int f = 0; f < 10; ++f)
     // Pitch is weakly held by 2-D points, so the motion prior moves it a little.
-    EXPECT_LT((fit.states[f].head<3>() - face.states[f].head<3>()).cwiseAbs().maxCoeff(), 1.0f) << "frame " << f;
+    EXPECT_THAT(fit.states[f].head<3>(), testing::MaxAbsDiffWithin(face.states[f].head<3>(), 1.0f)) << "frame " << f;
 }
 
 TEST(LandmarkSequenceFit, AnotherShapeIsFollowedAsFarAsThePriorLets) {

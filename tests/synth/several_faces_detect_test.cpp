@@ -8,7 +8,7 @@
 #include "detect/detector_choice.h"
 #include "io/video.h"
 #include "synth/sequence.h"
-#include "track/landmark_map.h"
+#include "init/landmark_map.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
