@@ -1,5 +1,7 @@
 #include "cca/row_gram.h"
 
+#include "cca/cpu_features.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -190,17 +192,7 @@ Eigen::MatrixXd Avx2Gram(const Eigen::MatrixXf& x,
 
 }  // namespace
 
-bool avx2_row_gram_available() {
-#if CCA_HAS_AVX2_GRAM
-  static const bool available = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return available;
-#else
-  return false;
-#endif
-}
+bool avx2_row_gram_available() { return CCA_HAS_AVX2_GRAM && cpu_has_avx2_fma(); }
 
 Eigen::MatrixXd row_gram_float_blocks(const Eigen::MatrixXf& x,
                                       const Eigen::RowVectorXd& mean,

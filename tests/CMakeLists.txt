@@ -18,6 +18,25 @@ function(cca_add_test name)
                        PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" LABELS ${name})
 endfunction()
 
+# A test that runs built tools as a user would: each of TOOLS (cca-track,
+# cca-synth, ...) must be built, becomes a dependency and a define with its
+# path (cca-track: CCA_TRACK_EXE); without one of them there is no test.
+function(cca_add_tool_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;TOOLS" ${ARGN})
+  foreach(tool ${T_TOOLS})
+    if(NOT TARGET ${tool})
+      return()
+    endif()
+  endforeach()
+  cca_add_test(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS})
+  foreach(tool ${T_TOOLS})
+    string(REGEX REPLACE "^cca-" "" short "${tool}")
+    string(TOUPPER "${short}" short)
+    target_compile_definitions(${name} PRIVATE CCA_${short}_EXE="$<TARGET_FILE:${tool}>")
+    add_dependencies(${name} ${tool})
+  endforeach()
+endfunction()
+
 add_subdirectory(support)
 
 # Every test folder, in dependency order (backend reuses vk's fixture). The

@@ -1,5 +1,7 @@
 #include "sfi/warp_avx2.h"
 
+#include "cca/cpu_features.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -294,17 +296,7 @@ constexpr std::array<FusedKernel, kMaxFusedParams> kFusedKernels =
 }  // namespace
 #endif  // CCA_HAS_AVX2_WARP
 
-bool avx2_warp_available() {
-#if CCA_HAS_AVX2_WARP
-  static const bool available = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return available;
-#else
-  return false;
-#endif
-}
+bool avx2_warp_available() { return CCA_HAS_AVX2_WARP && cca::cpu_has_avx2_fma(); }
 
 namespace {
 

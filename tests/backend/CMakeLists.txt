@@ -12,18 +12,10 @@ target_link_libraries(backend_test_support PUBLIC facevk facesynth cca_test_scen
 target_include_directories(backend_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/src)
 target_compile_definitions(backend_test_support PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
 
-cca_add_test(backend_device_test SOURCES backend_device_test.cpp LIBS backend_test_support)
-cca_add_test(backend_shader_test SOURCES backend_shader_test.cpp LIBS backend_test_support)
-cca_add_test(backend_tracking_test SOURCES backend_tracking_test.cpp LIBS backend_test_support)
-cca_add_test(backend_profile_test SOURCES backend_profile_test.cpp LIBS backend_test_support)
-cca_add_test(backend_batch_test SOURCES backend_batch_test.cpp LIBS backend_test_support)
-cca_add_test(backend_subset_test SOURCES backend_subset_test.cpp LIBS backend_test_support)
+foreach(t device shader tracking profile batch subset fault)
+  cca_add_test(backend_${t}_test SOURCES backend_${t}_test.cpp LIBS backend_test_support)
+endforeach()
 
 # --profile FILE.json on the tools, run as a user would.
-if(TARGET cca-bench AND TARGET cca-track AND TARGET cca-synth)
-  cca_add_test(profile_cli_test SOURCES profile_cli_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
-  target_compile_definitions(profile_cli_test PRIVATE CCA_BENCH_EXE="$<TARGET_FILE:cca-bench>"
-    CCA_TRACK_EXE="$<TARGET_FILE:cca-track>" CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(profile_cli_test cca-bench cca-track cca-synth)
-endif()
-cca_add_test(backend_fault_test SOURCES backend_fault_test.cpp LIBS backend_test_support)
+cca_add_tool_test(profile_cli_test SOURCES profile_cli_test.cpp LIBS facetrack nlohmann_json::nlohmann_json
+                  TOOLS cca-bench cca-track cca-synth)

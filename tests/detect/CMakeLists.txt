@@ -9,22 +9,10 @@ cca_add_test(detect_face_roster_test SOURCES face_roster_test.cpp LIBS facedetec
 cca_add_test(detect_box_pose_test SOURCES box_pose_test.cpp LIBS facedetect detect_test_support)
 cca_add_test(detect_talking_face_test SOURCES talking_face_test.cpp LIBS facedetect detect_test_support)
 target_compile_definitions(detect_talking_face_test PRIVATE CCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-if(TARGET cca-track AND TARGET cca-synth)
-  cca_add_test(detect_auto_init_cli_test SOURCES auto_init_cli_test.cpp LIBS facedetect detect_test_support)
-  target_compile_definitions(detect_auto_init_cli_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
-    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(detect_auto_init_cli_test cca-track cca-synth)
-endif()
-if(TARGET cca-landmarks AND TARGET cca-synth)
-  cca_add_test(detect_landmarks_cli_test SOURCES landmarks_cli_test.cpp LIBS facedetect nlohmann_json::nlohmann_json)
-  target_compile_definitions(detect_landmarks_cli_test PRIVATE CCA_LANDMARKS_EXE="$<TARGET_FILE:cca-landmarks>"
-    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(detect_landmarks_cli_test cca-landmarks cca-synth)
-endif()
+cca_add_tool_test(detect_auto_init_cli_test SOURCES auto_init_cli_test.cpp LIBS facedetect detect_test_support
+                  TOOLS cca-track cca-synth)
+cca_add_tool_test(detect_landmarks_cli_test SOURCES landmarks_cli_test.cpp LIBS facedetect nlohmann_json::nlohmann_json
+                  TOOLS cca-landmarks cca-synth)
 # cca-track --max-faces on cca-synth's two- and three-face sequences.
-if(TARGET cca-track AND TARGET cca-synth)
-  cca_add_test(detect_multi_face_cli_test SOURCES multi_face_cli_test.cpp LIBS facedetect detect_test_support)
-  target_compile_definitions(detect_multi_face_cli_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
-    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(detect_multi_face_cli_test cca-track cca-synth)
-endif()
+cca_add_tool_test(detect_multi_face_cli_test SOURCES multi_face_cli_test.cpp LIBS facedetect detect_test_support
+                  TOOLS cca-track cca-synth)

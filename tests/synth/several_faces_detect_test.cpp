@@ -8,6 +8,7 @@
 #include "detect/detector_choice.h"
 #include "io/video.h"
 #include "synth/sequence.h"
+#include "several_faces_options.h"
 #include "init/landmark_map.h"
 
 #include <gtest/gtest.h>
@@ -21,17 +22,6 @@ namespace face::synth {
 namespace {
 
 using testing::candide;
-
-SynthOptions several(int faces, Scenario scenario, std::uint32_t seed, int frames) {
-  SynthOptions o;
-  o.out_dir = "unused";
-  use_several_face_defaults(o);
-  o.faces = faces;
-  o.scenario = scenario;
-  o.trajectory.frames = frames;
-  o.trajectory.seed = seed;
-  return o;
-}
 
 struct Box {
   Eigen::Vector2f lo, hi;

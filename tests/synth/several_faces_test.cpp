@@ -11,6 +11,7 @@
 #include "io/init_json.h"
 #include "io/track_csv.h"
 #include "synth/sequence.h"
+#include "several_faces_options.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -28,17 +29,6 @@ namespace face::synth {
 namespace {
 
 using testing::candide;
-
-SynthOptions several(int faces, Scenario scenario, std::uint32_t seed, int frames = 100) {
-  SynthOptions o;
-  o.out_dir = "unused";
-  use_several_face_defaults(o);
-  o.faces = faces;
-  o.scenario = scenario;
-  o.trajectory.frames = frames;
-  o.trajectory.seed = seed;
-  return o;
-}
 
 // One face of a sequence drawn by itself: the same person, background and
 // camera in a scene of its own; and the mesh alone on a canvas kMargin pixels

@@ -1,25 +1,11 @@
 # Command-line tests: run the built tools as a user would.
-if(TARGET cca-synth)
-  cca_add_test(cca_synth_cli_test SOURCES cca_synth_cli_test.cpp LIBS facetrack)
-  target_compile_definitions(cca_synth_cli_test PRIVATE CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(cca_synth_cli_test cca-synth)
-endif()
-if(TARGET cca-track AND TARGET cca-synth AND TARGET cca-eval)
-  cca_add_test(cca_track_cli_test SOURCES cca_track_cli_test.cpp LIBS facetrack)
-  target_compile_definitions(cca_track_cli_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
-    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>" CCA_EVAL_EXE="$<TARGET_FILE:cca-eval>")
-  add_dependencies(cca_track_cli_test cca-track cca-synth cca-eval)
-endif()
-if(TARGET cca-track AND TARGET cca-synth)
-  # Bad videos (truncated, empty, changing size, colour, 16-bit) and Vulkan
-  # failures (no device, unknown device) as cca-track users meet them.
-  foreach(test video_input_test cca_track_vulkan_cli_test)
-    cca_add_test(${test} SOURCES ${test}.cpp LIBS facetrack)
-    target_compile_definitions(${test} PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
-      CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-    add_dependencies(${test} cca-track cca-synth)
-  endforeach()
-endif()
+cca_add_tool_test(cca_synth_cli_test SOURCES cca_synth_cli_test.cpp LIBS facetrack TOOLS cca-synth)
+cca_add_tool_test(cca_track_cli_test SOURCES cca_track_cli_test.cpp LIBS facetrack TOOLS cca-track cca-synth cca-eval)
+# Bad videos (truncated, empty, changing size, colour, 16-bit) and Vulkan
+# failures (no device, unknown device) as cca-track users meet them.
+foreach(test video_input_test cca_track_vulkan_cli_test)
+  cca_add_tool_test(${test} SOURCES ${test}.cpp LIBS facetrack TOOLS cca-track cca-synth)
+endforeach()
 # scripts/fetch_model.sh (setup.sh's first step) in a fake source tree with no ../shared.
 cca_add_test(fetch_model_test SOURCES fetch_model_test.cpp LIBS facetrack)
 target_compile_definitions(fetch_model_test PRIVATE CCA_FETCH_MODEL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/fetch_model.sh")
@@ -46,10 +32,6 @@ CCA_BUILD_DIR='${CMAKE_BINARY_DIR}' '${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh'
   set_tests_properties(gpu_bench_script_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endif()
 # Image folders and patterns, a video served over TCP, JSON lines while it
-# plays, and one broken input among three.
-if(TARGET cca-track AND TARGET cca-synth)
-  cca_add_test(cca_track_sources_test SOURCES cca_track_sources_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)
-  target_compile_definitions(cca_track_sources_test PRIVATE CCA_TRACK_EXE="$<TARGET_FILE:cca-track>"
-    CCA_SYNTH_EXE="$<TARGET_FILE:cca-synth>")
-  add_dependencies(cca_track_sources_test cca-track cca-synth)
-endif()
+# plays, Ctrl-C on a live run, and one broken input among three.
+cca_add_tool_test(cca_track_sources_test SOURCES cca_track_sources_test.cpp LIBS facetrack nlohmann_json::nlohmann_json
+                  TOOLS cca-track cca-synth)
