@@ -3,8 +3,7 @@
 // sampling the process's resident memory every K frames, to show that memory
 // stays flat over thousands of frames. Writes frame,rss_mb,... as CSV and
 // prints the start, end and largest RSS and the slope per 1000 frames.
-#include "backend/cpu_backend.h"
-#include "backend/vulkan/vulkan_backend.h"
+#include "api/backend_choice.h"
 #include "common/progress.h"
 #include "common/tool_main.h"
 #include "io/atomic_file.h"
@@ -59,15 +58,6 @@ double slope_per_1000(const std::vector<Sample>& samples, std::size_t first) {
   return n < 2 || d == 0 ? 0.0 : 1000.0 * (n * sxy - sx * sy) / d;
 }
 
-std::unique_ptr<face::TrackingBackend> make_backend(const Arguments& args,
-                                                    std::shared_ptr<const face::SfiLayouts> layouts) {
-  if (args.backend == "cpu") return std::make_unique<face::CpuBackend>(std::move(layouts));
-  face::VulkanBackendOptions options;
-  options.device = args.device;
-  options.log = [](std::string_view line) { std::cerr << "cca-soak: " << line << "\n"; };
-  return face::make_vulkan_backend(std::move(layouts), options);
-}
-
 int run(const Arguments& args) {
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
@@ -77,7 +67,8 @@ int run(const Arguments& args) {
   const face::InitialFace init = face::resolve_init(face::read_init_json(args.init), model, frame.size());
   face::AtomicTextFile csv(args.out);  // opened first, so an unwritable path fails before the long run
 
-  face::MultiTracker tracker(args.tracker, make_backend(args, layouts), layouts);
+  const face::BackendLog log = [](std::string_view line) { std::cerr << "cca-soak: " << line << "\n"; };
+  face::MultiTracker tracker(args.tracker, face::choose_backend(args.backend, args.device, layouts, log), layouts);
   const face::FaceGeometry geometry(model, init.shape_units);
   const cv::Mat first = face::to_grey(frame);
   for (int s = 0; s < args.streams; ++s) tracker.add_stream(geometry, init.camera, init.state, first);
@@ -147,8 +138,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", args.frames, "frames per stream (0: the whole video once; more: loop it)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--every", args.every, "sample RSS every K frames")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--backend", args.backend, "cpu or vulkan")->capture_default_str()
-      ->check(CLI::IsMember({"cpu", "vulkan"}));
+  app.add_option("--backend", args.backend, "cpu, vulkan, or auto (Vulkan when a GPU is present; the same rules as cca-track)")
+      ->capture_default_str()->check(CLI::IsMember({"cpu", "vulkan", "auto"}));
   app.add_option("--device", args.device, "Vulkan device index or name substring");
   app.add_option("--variant", args.tracker.variant, "1, 2 or 3 SFIs")->capture_default_str()
       ->check(CLI::IsMember({1, 2, 3}));
