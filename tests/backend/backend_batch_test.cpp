@@ -54,6 +54,8 @@ struct Streams {
       backend.set_frame(static_cast<int>(s), frame);
     }
   }
+  // Stream s's face moved k hundredths of a model unit sideways.
+  cv::Mat moved(int s, int k) const { return scene.grey_at(starts[s] + State::Unit(kTx) * 0.01f * static_cast<float>(k)); }
   std::vector<FrameRequest> requests(bool commit) const {
     std::vector<FrameRequest> out;
     for (std::size_t s = 0; s < starts.size(); ++s) out.push_back({static_cast<int>(s), starts[s], commit});
@@ -68,16 +70,27 @@ std::vector<FrameResult> run(TrackingBackend& backend, std::span<const FrameRequ
   return {out.begin(), out.end()};
 }
 
-using BatchTest = VulkanBackendTest;
+class BatchTest : public VulkanBackendTest {
+ protected:
+  // A backend under test and a reference one (another Vulkan backend, or
+  // the CPU backend), both holding `streams`.
+  std::pair<std::unique_ptr<VulkanBackend>, std::unique_ptr<TrackingBackend>> two_backends(const Streams& streams,
+                                                                                         bool cpu_reference = false) const {
+    auto gpu = make_backend(streams.layouts);
+    std::unique_ptr<TrackingBackend> reference;
+    if (cpu_reference) reference = std::make_unique<CpuBackend>(streams.layouts);
+    else reference = make_backend(streams.layouts);
+    streams.add_to(*gpu);
+    streams.add_to(*reference);
+    return {std::move(gpu), std::move(reference)};
+  }
+};
 
 TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
   const Streams streams(8);
-  CpuBackend cpu(streams.layouts);
-  const auto gpu = make_backend(streams.layouts);
-  streams.add_to(cpu);
-  streams.add_to(*gpu);
+  const auto [gpu, cpu] = two_backends(streams, /*cpu_reference=*/true);
   const auto batch = streams.requests(false);
-  const std::vector<FrameResult> want = run(cpu, batch, {0, 1.0f});
+  const std::vector<FrameResult> want = run(*cpu, batch, {0, 1.0f});
   const std::vector<FrameResult> got = run(*gpu, batch, {0, 1.0f});
   for (std::size_t s = 0; s < batch.size(); ++s) {
     EXPECT_EQ(got[s].state, batch[s].start) << "stream " << s << ": no iteration, no change";
@@ -93,16 +106,13 @@ TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
 
 TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
   const Streams streams(5);
-  CpuBackend cpu(streams.layouts);
-  const auto gpu = make_backend(streams.layouts);
-  streams.add_to(cpu);
-  streams.add_to(*gpu);
+  const auto [gpu, cpu] = two_backends(streams, /*cpu_reference=*/true);
   const BatchSettings settings{3, 0.8f};
   for (int frame = 0; frame < 3; ++frame) {
     // Stream s commits its previous frame's update on odd s only.
     std::vector<FrameRequest> batch = streams.requests(false);
     for (FrameRequest& r : batch) r.commit_reference = r.stream % 2 == 1;
-    const std::vector<FrameResult> want = run(cpu, batch, settings);
+    const std::vector<FrameResult> want = run(*cpu, batch, settings);
     const std::vector<FrameResult> got = run(*gpu, batch, settings);
     for (std::size_t s = 0; s < batch.size(); ++s) {
       ASSERT_TRUE(want[s].state.allFinite());
@@ -115,7 +125,7 @@ TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
   }
   for (int s = 0; s < static_cast<int>(streams.faces.size()); ++s) {
     for (SfiKind sfi : {SfiKind::kPose, SfiKind::kUpperFace, SfiKind::kLowerFace}) {
-      const std::vector<float> want = cpu.reference(s, sfi), got = gpu->reference(s, sfi);
+      const std::vector<float> want = cpu->reference(s, sfi), got = gpu->reference(s, sfi);
       const std::vector<float>& trained = streams.faces[s].reference[static_cast<int>(sfi)];
       ASSERT_EQ(got.size(), want.size());
       float worst = 0, moved = 0;
@@ -180,12 +190,9 @@ TEST_F(BatchTest, AStreamSittingOutKeepsItsFrameAndItsBufferTurn) {
   // place while a batch runs and held while it sits out; stream 0, in every
   // batch, keeps tracking the frame it has.
   const Streams streams(2);
-  const auto gpu = make_backend(streams.layouts);
-  const auto reference = make_backend(streams.layouts);
-  streams.add_to(*gpu);
-  streams.add_to(*reference);
+  const auto [gpu, reference] = two_backends(streams);
   const cv::Size size = streams.frame.size();
-  auto frame_at = [&](int k) { return streams.scene.grey_at(streams.starts[1] + State::Unit(kTx) * 0.01f * float(k)); };
+  auto frame_at = [&](int k) { return streams.moved(1, k); };
   const std::vector<bool> with_1 = {true, false, false, true, true};
   int frame = 0;
   const void* current = nullptr;
@@ -220,12 +227,9 @@ TEST_F(BatchTest, FramesGrowingWhileABatchRunsLeaveItsFramesAndHandedOutBuffers)
   // a backend whose store never grew. The validation layer would report the
   // running batch's buffer being destroyed.
   const Streams streams(3);
-  const auto gpu = make_backend(streams.layouts);
-  const auto reference = make_backend(streams.layouts);
-  streams.add_to(*gpu);
-  streams.add_to(*reference);
+  const auto [gpu, reference] = two_backends(streams);
   const cv::Size size = streams.frame.size();
-  auto frame_at = [&](int k) { return streams.scene.grey_at(streams.starts[0] + State::Unit(kTx) * 0.01f * float(k)); };
+  auto frame_at = [&](int k) { return streams.moved(0, k); };
   const std::vector<FrameRequest> batch = {{0, streams.starts[0], true}, {1, streams.starts[1], true}};
   auto check = [&](std::span<const FrameResult> got, const char* what) {
     const std::vector<FrameResult> want = run(*reference, batch, {2, 0.9f});

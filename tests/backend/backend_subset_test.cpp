@@ -73,14 +73,20 @@ void check_batch(std::vector<Stream>& streams, std::span<const StreamFrame> subm
   }
 }
 
+// Three streams of different faces and phases; the third's frames of `third`.
+std::vector<Stream> three_streams(cv::Size third) {
+  std::vector<Stream> streams;
+  streams.emplace_back(cv::Size{240, 192}, 3, 0.0f);
+  streams.emplace_back(cv::Size{237, 189}, 4, 0.7f);
+  streams.emplace_back(third, 5, 1.4f);
+  return streams;
+}
+
 using SubsetTest = VulkanBackendTest;
 
 TEST_F(SubsetTest, StreamsSittingOutBatchesFollowTheirOwnCpuTrack) {
   const auto layouts = test_layouts();
-  std::vector<Stream> streams;
-  streams.emplace_back(cv::Size{240, 192}, 3, 0.0f);
-  streams.emplace_back(cv::Size{237, 189}, 4, 0.7f);
-  streams.emplace_back(cv::Size{240, 192}, 5, 1.4f);
+  std::vector<Stream> streams = three_streams({240, 192});
   MultiTracker vulkan({}, make_backend(layouts), layouts);
   for (Stream& st : streams) {
     st.start_alone(layouts);
@@ -108,10 +114,7 @@ TEST_F(SubsetTest, StreamsSittingOutBatchesFollowTheirOwnCpuTrack) {
 
 TEST_F(SubsetTest, StreamsJoiningWhileOthersTrackFollowTheCpuTrack) {
   const auto layouts = test_layouts();
-  std::vector<Stream> streams;
-  streams.emplace_back(cv::Size{240, 192}, 3, 0.0f);
-  streams.emplace_back(cv::Size{237, 189}, 4, 0.7f);
-  streams.emplace_back(cv::Size{250, 200}, 5, 1.4f);
+  std::vector<Stream> streams = three_streams({250, 200});
   MultiTracker vulkan({}, make_backend(layouts), layouts);
   auto gate = std::make_shared<Gate>();
   vulkan.set_training_hook(Gate::hook(gate, 2));

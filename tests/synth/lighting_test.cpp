@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cmath>
 #include <numbers>
 
@@ -22,6 +24,16 @@ SynthOptions plain(std::uint32_t seed, int frames) {
   o.trajectory.seed = seed;
   return o;
 }
+
+// The same sequence twice: as rendered, and with `light` changed.
+struct LitPair {
+  LitPair(SynthOptions o, const std::function<void(LightingOptions&)>& light) : clean(testing::candide(), o), lit(lighter(o, light)) {}
+  static SyntheticSequence lighter(SynthOptions o, const std::function<void(LightingOptions&)>& light) {
+    light(o.degradation.lighting);
+    return SyntheticSequence(testing::candide(), o);
+  }
+  SyntheticSequence clean, lit;
+};
 
 struct Ratios {
   double mean_ratio = 0;       // mean lit grey over mean clean grey, on the face
@@ -52,11 +64,11 @@ Ratios ratios(const SynthFrame& lit, const SynthFrame& clean) {
 }
 
 TEST(Lighting, FaceBrightnessFollowsTheGainSwing) {
-  SynthOptions o = plain(3, 200);
-  SyntheticSequence clean(testing::candide(), o);
-  o.degradation.lighting.gain_swing = 0.3f;
-  o.degradation.lighting.gain_swing_period_s = 8.0f;
-  SyntheticSequence lit(testing::candide(), o);
+  LitPair pair(plain(3, 200), [](LightingOptions& l) {
+    l.gain_swing = 0.3f;
+    l.gain_swing_period_s = 8.0f;
+  });
+  SyntheticSequence &clean = pair.clean, &lit = pair.lit;
   for (int f : {0, 12, 25, 50, 75, 100, 125, 150, 175, 199}) {
     const double expected = 1.0 + 0.3 * std::sin(2.0 * std::numbers::pi * (f / 25.0) / 8.0);
     const Ratios r = ratios(lit.frame(f), clean.frame(f));
@@ -67,11 +79,11 @@ TEST(Lighting, FaceBrightnessFollowsTheGainSwing) {
 }
 
 TEST(Lighting, SideLightBrightensOneSideOfTheFaceAndDarkensTheOther) {
-  SynthOptions o = plain(4, 200);
-  SyntheticSequence clean(testing::candide(), o);
-  o.degradation.lighting.side_light = 0.4f;
-  o.degradation.lighting.side_light_period_s = 10.0f;
-  SyntheticSequence lit(testing::candide(), o);
+  LitPair pair(plain(4, 200), [](LightingOptions& l) {
+    l.side_light = 0.4f;
+    l.side_light_period_s = 10.0f;
+  });
+  SyntheticSequence &clean = pair.clean, &lit = pair.lit;
   for (int f : {0, 31, 62, 125, 187}) {
     const double slope = 0.4 * std::sin(2.0 * std::numbers::pi * (f / 25.0) / 10.0);
     const Ratios r = ratios(lit.frame(f), clean.frame(f));
@@ -86,10 +98,8 @@ TEST(Lighting, SideLightBrightensOneSideOfTheFaceAndDarkensTheOther) {
 }
 
 TEST(Lighting, FlickerChangesTheGainEveryFrameWithinItsBound) {
-  SynthOptions o = plain(5, 60);
-  SyntheticSequence clean(testing::candide(), o);
-  o.degradation.lighting.flicker = 0.1f;
-  SyntheticSequence lit(testing::candide(), o);
+  LitPair pair(plain(5, 60), [](LightingOptions& l) { l.flicker = 0.1f; });
+  SyntheticSequence &clean = pair.clean, &lit = pair.lit;
   double sum = 0, sum_sq = 0, previous = 1.0;
   int changes = 0;
   const int frames = 40;
@@ -115,10 +125,11 @@ TEST(Lighting, ShadowDarkensOneSideOnceFadedInAndLeavesTheOther) {
   SynthOptions o = plain(6, 100);
   o.trajectory.max_shift = 0.0f;  // the face stays put under the shadow's edge
   o.trajectory.max_yaw_deg = 0.0f;
-  SyntheticSequence clean(testing::candide(), o);
-  o.degradation.lighting.shadow_depth = 0.5f;
-  o.degradation.lighting.shadow_fade_s = 2.0f;
-  SyntheticSequence lit(testing::candide(), o);
+  LitPair pair(o, [](LightingOptions& l) {
+    l.shadow_depth = 0.5f;
+    l.shadow_fade_s = 2.0f;
+  });
+  SyntheticSequence &clean = pair.clean, &lit = pair.lit;
   EXPECT_EQ(cv::norm(lit.frame(0).bgr, clean.frame(0).bgr, cv::NORM_INF), 0.0) << "faded in from nothing";
   const Ratios half = ratios(lit.frame(25), clean.frame(25));
   EXPECT_NEAR(half.left, 1.0 - 0.25, 0.02) << "1 s into a 2 s fade: half the depth";
