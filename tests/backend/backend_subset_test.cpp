@@ -18,17 +18,8 @@ namespace {
 
 constexpr double kMaxVertexError = 1e-3;  // of the face width, on every frame
 
-// backend_tracking_test's gentle motion (no jaw drop), per stream phase.
-State trajectory(const State& rest, int frame, float phase) {
-  const float t = static_cast<float>(frame) / 25.0f;
-  constexpr float k2pi = 2.0f * std::numbers::pi_v<float>;
-  State b = rest;
-  b[kRy] = 12.0f * std::sin(k2pi * t / 2.4f + phase);
-  b[kRx] = 5.0f * std::sin(k2pi * t / 3.1f + 0.5f + phase);
-  b[kTx] += 0.06f * std::sin(k2pi * t / 3.3f + phase);
-  b[kBrowLowerer] = 0.1f * std::sin(k2pi * t / 1.9f + phase);
-  return b;
-}
+// backend_tracking_test's gentle motion without its roll, sway and blink, per stream phase.
+State trajectory(const State& rest, int frame, float phase) { return gentle_motion(rest, frame, phase, /*lively=*/false); }
 
 // One stream's face and its own CPU tracker, which sees exactly the frames
 // the stream is listed with.

@@ -4,7 +4,9 @@
 #include "vk/error.h"
 #include "vk/physical_device.h"
 
+#include <cmath>
 #include <iostream>
+#include <numbers>
 
 namespace face::testing {
 
@@ -52,6 +54,23 @@ std::unique_ptr<VulkanBackend> VulkanBackendTest::make_backend(std::shared_ptr<c
 std::shared_ptr<const SfiLayouts> test_layouts() {
   static const std::shared_ptr<const SfiLayouts> layouts = SfiLayouts::build(candide());
   return layouts;
+}
+
+State gentle_motion(const State& rest, int frame, float phase, bool lively) {
+  const float t = static_cast<float>(frame) / 25.0f;
+  constexpr float k2pi = 2.0f * std::numbers::pi_v<float>;
+  State b = rest;
+  b[kRy] = 15.0f * std::sin(k2pi * t / 2.4f + phase);
+  b[kRx] = 6.0f * std::sin(k2pi * t / 3.1f + 0.5f + phase);
+  b[kTx] += 0.08f * std::sin(k2pi * t / 3.3f + phase);
+  b[kBrowLowerer] = 0.1f * std::sin(k2pi * t / 1.9f + phase);
+  if (lively) {
+    b[kRz] = 5.0f * std::sin(k2pi * t / 2.7f + 1.0f);
+    b[kTy] += 0.05f * std::sin(k2pi * t / 2.9f + 2.0f);
+    b[kTz] *= 1.0f + 0.04f * std::sin(k2pi * t / 4.0f);
+    b[kEyesClosed] = 0.5f * std::exp(-std::pow((t - 1.2f) / 0.08f, 2.0f));
+  }
+  return b;
 }
 
 }  // namespace face::testing

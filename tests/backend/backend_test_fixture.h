@@ -38,4 +38,9 @@ class VulkanBackendTest : public ::testing::Test {
 // The three paper SFIs of the test model, built once.
 std::shared_ptr<const SfiLayouts> test_layouts();
 
+// A face turning, nodding and frowning gently about `rest` at 25 fps (each
+// stream its own `phase`); `lively` adds a roll, a vertical and a depth sway
+// and a blink at 1.2 s.
+State gentle_motion(const State& rest, int frame, float phase, bool lively);
+
 }  // namespace face::testing

@@ -24,20 +24,7 @@ constexpr int kFrames = 45;
 // percent of the face width within 40 frames, so no two float
 // implementations could agree to 0.1%; here the same perturbation stays
 // around 1e-6.
-State trajectory(const State& rest, int frame, float phase) {
-  const float t = static_cast<float>(frame) / 25.0f;
-  constexpr float k2pi = 2.0f * std::numbers::pi_v<float>;
-  State b = rest;
-  b[kRy] = 15.0f * std::sin(k2pi * t / 2.4f + phase);
-  b[kRx] = 6.0f * std::sin(k2pi * t / 3.1f + 0.5f + phase);
-  b[kRz] = 5.0f * std::sin(k2pi * t / 2.7f + 1.0f);
-  b[kTx] += 0.08f * std::sin(k2pi * t / 3.3f + phase);
-  b[kTy] += 0.05f * std::sin(k2pi * t / 2.9f + 2.0f);
-  b[kTz] *= 1.0f + 0.04f * std::sin(k2pi * t / 4.0f);
-  b[kBrowLowerer] = 0.1f * std::sin(k2pi * t / 1.9f + phase);
-  b[kEyesClosed] = 0.5f * std::exp(-std::pow((t - 1.2f) / 0.08f, 2.0f));
-  return b;
-}
+State trajectory(const State& rest, int frame, float phase) { return gentle_motion(rest, frame, phase, /*lively=*/true); }
 
 using TrackingTest = VulkanBackendTest;
 

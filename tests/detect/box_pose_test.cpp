@@ -16,11 +16,6 @@
 namespace face {
 namespace {
 
-using testing::candide;
-using testing::mesh_error;
-using testing::mesh_of;
-using testing::SyntheticFaces;
-
 TEST(BoxPose, FramingOfInvertsPoseFromBox) {
   const Camera camera = Camera::default_for(360, 288);
   const cv::Rect box(97, 61, 131, 131);
@@ -40,7 +35,7 @@ TEST(BoxPose, HaarFramingIsTheOneMeasuredOnTheSyntheticFace) {
   double sum[3] = {0, 0, 0}, lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
   int n = 0;
   for (std::uint32_t seed : {1u, 7u, 11u}) {
-    SyntheticFaces faces(seed);
+    testing::SyntheticFaces faces(seed);
     for (float face_px : {100.0f, 130.0f, 160.0f})
       for (float shift : {-0.3f, 0.0f, 0.3f}) {
         const State truth = faces.state(face_px, 0, 0, 0, shift);
@@ -67,16 +62,16 @@ TEST(BoxPose, HaarFramingIsTheOneMeasuredOnTheSyntheticFace) {
 TEST(BoxPose, HaarPlacesAFrontalFaceNearTheTruth) {
   AutoInitOptions options;
   options.detector = DetectorKind::kHaar;
-  AutoInitializer init(candide(), options);
+  AutoInitializer init(testing::candide(), options);
   for (std::uint32_t seed : {3u, 5u}) {
-    SyntheticFaces faces(seed);
+    testing::SyntheticFaces faces(seed);
     for (const auto& [face_px, ry, shift] : {std::tuple{120.0f, 0.0f, 0.0f}, {110.0f, 10.0f, 0.2f}, {150.0f, -8.0f, -0.2f}}) {
       const State truth = faces.state(face_px, 0, ry, 0, shift);
       const auto found = init.initialize(faces.render(truth));
       ASSERT_TRUE(found) << init.why_not();
       EXPECT_EQ(found->detector, "haar");
       EXPECT_FALSE(found->detection.landmarks68);
-      const auto error = mesh_error(mesh_of(found->face), faces.vertices(truth));
+      const auto error = testing::mesh_error(testing::mesh_of(found->face), faces.vertices(truth));
       std::printf("haar seed %u, %.0f px, ry %.0f, shift %.1f: rms %.3f max %.3f of the face width, %.1f ms\n", seed,
                   face_px, ry, shift, error.rms, error.max, found->detect_ms);
       // Measured: rms 0.018 .. 0.063, max 0.022 .. 0.120 of the face width
