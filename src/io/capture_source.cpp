@@ -3,7 +3,6 @@
 // presentation times); a camera's are the time since its first frame.
 #include "io/source_openers.h"
 
-#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <chrono>
@@ -12,13 +11,6 @@
 
 namespace face::sources {
 namespace {
-
-// Frames that are not 8-bit BGR (grey, BGRA, 16-bit) become BGR.
-void to_bgr(cv::Mat& frame) {
-  if (frame.depth() == CV_16U) frame.convertTo(frame, CV_8U, 1.0 / 257.0);
-  if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
-  else if (frame.channels() == 4) cv::cvtColor(frame, frame, cv::COLOR_BGRA2BGR);
-}
 
 class CaptureSource final : public FrameSource {
  public:
@@ -39,7 +31,7 @@ class CaptureSource final : public FrameSource {
                                                            : "cannot open network stream '" + spec + "' (no answer within " +
                                                                  std::to_string(options.network_timeout_ms / 1000) + " s, or not a video)");
     if (!capture_.read(first_) || first_.empty()) throw std::runtime_error("'" + spec + "' gave no frame");
-    to_bgr(first_);
+    make_bgr(first_, "'" + spec + "'");
     size_ = first_.size();
     const double fps = capture_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && fps < 1000.0) fps_ = fps;
@@ -52,7 +44,7 @@ class CaptureSource final : public FrameSource {
     } else if (!capture_.read(frame.bgr) || frame.bgr.empty()) {
       return false;
     } else {
-      to_bgr(frame.bgr);
+      make_bgr(frame.bgr, "'" + name() + "'");
     }
     frame.timestamp_s = timestamp();
     accept(frame.bgr);

@@ -2,6 +2,8 @@
 
 #include "io/source_openers.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <filesystem>
 #include <regex>
 #include <stdexcept>
@@ -16,6 +18,17 @@ void FrameSource::accept(const cv::Mat& bgr) {
                              "x" + std::to_string(size_.height));
   ++frames_read_;
 }
+
+namespace sources {
+
+void make_bgr(cv::Mat& frame, const std::string& what) {
+  if (frame.depth() == CV_16U) frame.convertTo(frame, CV_8U, 1.0 / 257.0);
+  else if (frame.depth() != CV_8U) throw std::runtime_error(what + " is not 8- or 16-bit");
+  if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
+  else if (frame.channels() == 4) cv::cvtColor(frame, frame, cv::COLOR_BGRA2BGR);
+}
+
+}  // namespace sources
 
 SourceKind source_kind_of(const std::string& spec) {
   static const std::regex camera(R"(^(camera:[0-9]+|/dev/video[0-9]+)$)");

@@ -5,7 +5,6 @@
 #include "io/source_openers.h"
 
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -66,10 +65,7 @@ class NamePattern {
 cv::Mat read_bgr(const fs::path& path) {
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error("cannot read image '" + path.string() + "'");
-  if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257.0);
-  else if (image.depth() != CV_8U) throw std::runtime_error("image '" + path.string() + "' is not 8- or 16-bit");
-  if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
-  else if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+  make_bgr(image, "image '" + path.string() + "'");
   return image;
 }
 

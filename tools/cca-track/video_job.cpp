@@ -154,8 +154,7 @@ void VideoJob::search(const cv::Mat& grey) {
   if (searched_frame_ == index || !roster_.search_due(index)) return;
   searched_frame_ = index;
   const std::vector<FaceDetection>& found = detections(grey);
-  std::vector<cv::Rect2f> boxes;
-  for (const FaceDetection& d : found) boxes.emplace_back(d.box);
+  const std::vector<cv::Rect2f> boxes = boxes_of(found);
   std::vector<FaceRoster::Unclaimed> unclaimed = roster_.unclaimed(boxes);
   // New faces get their ids left to right.
   std::stable_sort(unclaimed.begin(), unclaimed.end(),
@@ -169,6 +168,12 @@ void VideoJob::search(const cv::Mat& grey) {
     const std::optional<AutoInit> fitted = context_.initial_faces.detector().fit(grey, found[u.detection]);
     if (fitted) add_face(fitted->face, grey);
   }
+}
+
+std::vector<cv::Rect2f> VideoJob::boxes_of(std::span<const FaceDetection> detections) {
+  std::vector<cv::Rect2f> boxes;
+  for (const FaceDetection& d : detections) boxes.emplace_back(d.box);
+  return boxes;
 }
 
 bool VideoJob::has_frame() {
@@ -309,8 +314,7 @@ std::optional<State> VideoJob::relocate(int stream, const cv::Mat& grey) {
   if (face == faces_.end()) return std::nullopt;
   if (settings_.roster.max_faces == 1) return context_.initial_faces.relocate(grey, face->init);
   const std::vector<FaceDetection>& found = detections(grey);
-  std::vector<cv::Rect2f> boxes;
-  for (const FaceDetection& d : found) boxes.emplace_back(d.box);
+  const std::vector<cv::Rect2f> boxes = boxes_of(found);
   const std::optional<int> near = roster_.relocation_for(face->id, boxes);
   if (!near) return std::nullopt;
   InitSpec known;

@@ -110,6 +110,7 @@ class VideoJob {
   void write_rows(std::vector<TrackRow>& rows);
   TrackRow row_of(const Face& face, const TrackedFrame& t) const;
   static cv::Rect2f box_of(const TrackRow& row);
+  static std::vector<cv::Rect2f> boxes_of(std::span<const FaceDetection> detections);
 
   std::string spec_;
   JobSettings settings_;
