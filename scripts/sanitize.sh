@@ -11,7 +11,10 @@ usage: scripts/sanitize.sh [--build-only] [CTEST_ARGS...]
 Configures build-asan/ with g++ -fsanitize=address,undefined
 -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g, assertions on and
 -Wno-maybe-uninitialized (GCC's false positives under ASan), builds every
-target and runs `ctest -j 2` there with LP_NUM_THREADS=1.
+target and runs `ctest -j 2` there with LP_NUM_THREADS=1. The one file
+that is dlib's detector instantiated from its headers
+(src/detect/dlib_detector.cpp) is third-party code and is compiled without
+the sanitizers, at -O2.
 Extra arguments go to ctest, e.g. `scripts/sanitize.sh -R vk/` .
 
 Leaks inside the uninstrumented Vulkan loader, its layers, lavapipe and LLVM
@@ -49,6 +52,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCCA_THIRD_PARTY_TEMPLATE_FLAGS="-fno-sanitize=all;-O2" \
   -DCCA_WERROR="${CCA_WERROR:-ON}" -DCCA_TEST_MODULES= -DCCA_BUILD_PYTHON=OFF -DCCA_BUILD_GSTREAMER=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "${CCA_ASAN_JOBS:-$(nproc)}"
 built=$SECONDS

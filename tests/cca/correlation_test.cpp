@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +31,7 @@ Eigen::VectorXd EigenproblemCorrelations(const Eigen::MatrixXd& q1,
                                     s12.transpose()));
   const Eigen::MatrixXd m = l11.matrixL().solve(b.transpose());  // L⁻¹(…)L⁻ᵀ
   const Eigen::VectorXd rho_squared =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
+      cca_test::SymmetricEigenvalues(m);
   return rho_squared.reverse().head(k).cwiseMax(0.0).cwiseSqrt();
 }
 

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <limits>
 #include <stdexcept>
 
@@ -23,10 +22,7 @@ Eigen::MatrixXd WithSpectrum(const Eigen::VectorXd& values, std::mt19937& rng) {
 }
 
 double LargestByEigensolver(const Eigen::MatrixXd& symmetric) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric,
-                                                        Eigen::EigenvaluesOnly)
-      .eigenvalues()
-      .maxCoeff();
+  return cca_test::SymmetricEigenvalues(symmetric).maxCoeff();
 }
 
 TEST(Lanczos, FindsTheTopOfADecayingSpectrumInFewSteps) {

@@ -3,8 +3,9 @@
 // Deterministic random matrices for the cca tests (std::mt19937, never rand()).
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 #include <random>
+
+#include "reference_decompositions.h"
 
 namespace cca_test {
 
@@ -19,10 +20,7 @@ inline Eigen::MatrixXd Gaussian(Eigen::Index rows, Eigen::Index cols,
 // rows × cols with orthonormal columns (cols <= rows).
 inline Eigen::MatrixXd Orthonormal(Eigen::Index rows, Eigen::Index cols,
                                    std::mt19937& rng) {
-  const Eigen::MatrixXd q =
-      Eigen::HouseholderQR<Eigen::MatrixXd>(Gaussian(rows, cols, rng))
-          .householderQ();
-  return q.leftCols(cols);
+  return OrthonormalColumns(Gaussian(rows, cols, rng));
 }
 
 }  // namespace cca_test

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <stdexcept>
 
 #include "random_data.h"
@@ -18,7 +17,7 @@ using cca_test::Gaussian;
 // A1⁺·A2: the minimum-norm least-squares solution, computed independently.
 Eigen::MatrixXd MinimumNorm(const Eigen::MatrixXd& a1,
                             const Eigen::MatrixXd& a2) {
-  return Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(a1).solve(a2);
+  return cca_test::MinimumNormSolve(a1, a2);
 }
 
 cca::RegressionOptions Options(bool center, bool weighted) {

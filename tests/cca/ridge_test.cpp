@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
-#include <Eigen/SVD>
 #include <cmath>
 
 #include "cca/regression.h"
@@ -32,14 +30,14 @@ Eigen::MatrixXd Decaying(Eigen::Index rows, Eigen::Index cols, std::mt19937& rng
 
 Eigen::MatrixXd ClosedFormRidge(const Eigen::MatrixXd& a1, const Eigen::MatrixXd& a2,
                                 double ridge) {
-  const double sigma_max = Eigen::BDCSVD<Eigen::MatrixXd>(a1).singularValues()(0);
+  const double sigma_max = cca_test::SingularValues(a1)(0);
   const double root_lambda = std::sqrt(ridge) * sigma_max;
   const Eigen::Index m = a1.rows(), n = a1.cols();
   Eigen::MatrixXd stacked(m + n, n);
   stacked << a1, root_lambda * Eigen::MatrixXd::Identity(n, n);
   Eigen::MatrixXd target = Eigen::MatrixXd::Zero(m + n, a2.cols());
   target.topRows(m) = a2;
-  return Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(stacked).solve(target);
+  return cca_test::LeastSquares(stacked, target);
 }
 
 cca::RegressionOptions Ridge(double ridge, cca::RegressionSolver solver, bool center = false) {

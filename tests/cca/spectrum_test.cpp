@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <cmath>
 
 #include "cca/centered_products.h"
@@ -32,7 +31,7 @@ Eigen::MatrixXd WithSpectrum(Eigen::Index rows, Eigen::Index cols,
 void ExpectMatchesBdcsvd(const Eigen::MatrixXd& a) {
   const cca::ThinSvd svd = cca::thin_svd(a, 1e-6);
   const Eigen::VectorXd reference =
-      Eigen::BDCSVD<Eigen::MatrixXd>(a).singularValues();
+      cca_test::SingularValues(a);
   const Eigen::Index k = std::min(a.rows(), a.cols());
   ASSERT_EQ(svd.sigma.size(), k);
   // The Gram route's relative error on σ_i is ~ε(σ_max/σ_i)²: 2e-8 at 1e-4.

@@ -195,8 +195,15 @@ TEST_F(TrackSources, StoppingALiveRunKeepsTheRowsSoFar) {
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::seconds(3));
-  ::kill(pid, SIGINT);  // Ctrl-C
+  // Ctrl-C once it tracks (its start line is out: the faces are trained and
+  // the stop handler set), never while it is still starting up, however slow
+  // the machine (sanitizers) is.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (slurp(path("stopped.err")).find("at the start") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  ::kill(pid, SIGINT);
   int status = -1;
   ::waitpid(pid, &status, 0);
   const std::string err = slurp(path("stopped.err"));
