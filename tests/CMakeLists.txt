@@ -8,14 +8,26 @@ include(GoogleTest)
 # cheap or cached (tests/src/test_data.h). Each test is labelled with its
 # executable's name (`ctest -L tracker_test`). lavapipe is kept to one thread per
 # process so that `ctest -j` scales on small CI machines.
+#
+# With CCA_TEST_PER_CASE off (scripts/sanitize.sh) each executable is one
+# entry, <folder>/<executable>, running all its tests in one process: under
+# the sanitizers a process costs seconds before its first test (the runtime,
+# OpenCV's hundred libraries, the leak check at exit), which per case was a
+# sixth of the suite's time.
+option(CCA_TEST_PER_CASE "One ctest entry per GoogleTest case (off: one per test executable)" ON)
 function(cca_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} cca_test_main cca_test_support cca_warnings)
   target_compile_definitions(${name} PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
   get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
-  gtest_discover_tests(${name} TEST_PREFIX "${folder}/" DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" LABELS ${name})
+  if(CCA_TEST_PER_CASE)
+    gtest_discover_tests(${name} TEST_PREFIX "${folder}/" DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" LABELS ${name})
+  else()
+    add_test(NAME ${folder}/${name} COMMAND ${name})
+    set_tests_properties(${folder}/${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" LABELS ${name})
+  endif()
 endfunction()
 
 # A test that runs built tools as a user would: each of TOOLS (cca-track,
