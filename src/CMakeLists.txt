@@ -59,4 +59,5 @@ set_source_files_properties(model/model_locator.cpp PROPERTIES COMPILE_DEFINITIO
 add_subdirectory(synth)
 add_subdirectory(backend/vulkan)
 add_subdirectory(detect)
+add_subdirectory(faces)
 add_subdirectory(api)

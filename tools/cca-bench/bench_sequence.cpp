@@ -1,10 +1,11 @@
 #include "bench_sequence.h"
 
-#include "common/initial_face.h"
+#include "faces/initial_faces.h"
 #include "io/video.h"
 #include "synth/sequence.h"
 
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 
 namespace face::tools {
@@ -39,7 +40,7 @@ LoadedSequence video_sequence(const CandideModel& model, const std::string& vide
   if (out.frames.greys.size() < 2) throw std::runtime_error("video '" + video + "' has fewer than 2 frames");
   out.decode_ms_per_frame = decode_ms / static_cast<double>(out.frames.greys.size());
 
-  InitialFaces initial_faces(model, "auto", "cca-bench");
+  InitialFaces initial_faces(model, "auto", [](const std::string& line) { std::cerr << "cca-bench: " << line << "\n"; });
   const InitialFace face = initial_faces.resolve(init, out.frames.greys, video);
   auto geometry = std::make_shared<FaceGeometry>(model, face.shape_units);
   out.frames.geometry = geometry.get();

@@ -5,7 +5,7 @@
 #include "api/backend_choice.h"
 #include "cca/options.h"
 #include "device_list.h"
-#include "common/initial_face.h"
+#include "faces/initial_faces.h"
 #include "common/progress.h"
 #include "common/shader_profile_output.h"
 #include "common/tool_main.h"
@@ -80,7 +80,8 @@ int run(Arguments& args) {
   args.tracker.photometric.normalize = face::parse_photometric_basis(args.photometric_normalize);
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
-  face::tools::InitialFaces initial_faces(model, args.detector, "cca-track");
+  face::InitialFaces initial_faces(model, args.detector,
+                                   [](const std::string& line) { std::cerr << "cca-track: " << line << "\n"; });
   initial_faces.set_auto_frames(args.init_frames);
   for (float& sigma : args.init_fit.animation_sigma) sigma *= args.init_animation_sigma_scale;
   initial_faces.set_auto_fit(args.init_fit);

@@ -1,16 +1,15 @@
 #pragma once
 // One input of cca-track (a video, camera, stream or image folder) and
 // everything that is its own: the decoder running ahead on its thread, the
-// faces found in it (each a stream of the shared MultiTracker, with an id
-// that lasts), and its outputs. The tracking loop (track_loop.h) asks each
+// faces found in it (SourceFaces, faces/source_faces.h: each a stream of the
+// shared MultiTracker, with an id that lasts), and its outputs. The tracking loop (track_loop.h) asks each
 // job for the streams it has a frame for, tracks them all in one batch, and
 // hands the results back.
 //
 // A job that fails (the source cannot be opened, breaks mid-way, has no
 // face) ends alone: the others go on.
 
-#include "common/initial_face.h"
-#include "detect/face_roster.h"
+#include "faces/source_faces.h"
 #include "io/atomic_file.h"
 #include "io/decode_ahead.h"
 #include "io/track_csv.h"
@@ -93,24 +92,11 @@ class VideoJob {
 
  private:
   enum class Status { kRunning, kEnded, kFailed };
-  struct Face {
-    int id = 0;
-    int stream = -1;
-    InitialFace init;  // camera and shape units
-    int first_frame = 0;  // where it was found: its row there is the start, not tracked
-    bool ended = false;
-  };
 
-  // The faces of frame 0 for --init auto with several faces, each fitted over `first` frames.
-  void find_start_faces(std::span<const cv::Mat> first);
-  void add_face(const InitialFace& init, const cv::Mat& grey);
-  // New faces, and ended ones coming back, on the waiting frame.
-  void search(const cv::Mat& grey);
-  const std::vector<FaceDetection>& detections(const cv::Mat& grey);
-  void write_rows(std::vector<TrackRow>& rows);
-  TrackRow row_of(const Face& face, const TrackedFrame& t) const;
-  static cv::Rect2f box_of(const TrackRow& row);
-  static std::vector<cv::Rect2f> boxes_of(std::span<const FaceDetection> detections);
+  TimedFrame timed() const { return {frame_->index, frame_->timestamp_s, frame_->grey}; }
+  void write_rows(const std::vector<FaceRow>& rows);
+  // Rows for the waiting frame; it is done.
+  void frame_done(const std::vector<FaceRow>& rows);
 
   std::string spec_;
   JobSettings settings_;
@@ -119,18 +105,12 @@ class VideoJob {
   std::string failure_;
   std::unique_ptr<DecodeAhead> decoder_;
   std::deque<DecodedFrame> backlog_;  // frames read for the start, tracked first
-  std::vector<InitialFace> start_faces_;  // found by find_start(), added by start()
   std::optional<DecodedFrame> frame_;  // the frame being tracked
-  std::vector<int> listed_;            // face ids of the streams listed for it, in order
-  std::vector<Face> faces_;            // indexed by id
-  FaceRoster roster_;
-  // The detector's faces in the frame being tracked (detected once per frame).
-  int detected_frame_ = -1, searched_frame_ = -1;
-  std::vector<FaceDetection> detections_;
+  SourceFaces faces_;
   std::unique_ptr<AtomicTextFile> csv_;
   std::unique_ptr<AtomicVideoWriter> overlay_;
   int frames_ = 0;  // frames done (rows written for them)
-  int lost_ = 0, relocated_ = 0, retrained_ = 0, dropped_ = 0;
+  int dropped_ = 0;
 };
 
 }  // namespace face::tools

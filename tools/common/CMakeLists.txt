@@ -8,7 +8,3 @@ target_include_directories(tool_common INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/gen
 # --profile FILE.json for the tools that track on the Vulkan backend.
 add_library(tool_profile STATIC shader_profile_output.cpp)
 target_link_libraries(tool_profile PUBLIC tool_common facevk nlohmann_json::nlohmann_json PRIVATE cca_warnings)
-
-# --init INIT.json|auto for the tools that start trackers on videos.
-add_library(tool_init STATIC initial_face.cpp)
-target_link_libraries(tool_init PUBLIC tool_common facedetect PRIVATE cca_warnings)

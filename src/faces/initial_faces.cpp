@@ -1,16 +1,20 @@
-#include "common/initial_face.h"
+#include "faces/initial_faces.h"
 
 #include "io/init_json.h"
 
 #include <algorithm>
-#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
-namespace face::tools {
+namespace face {
 
-InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector, std::string tool)
-    : model_(model), detector_(parse_detector_kind(detector)), tool_(std::move(tool)) {}
+InitialFaces::InitialFaces(const CandideModel& model, const std::string& detector, FacesLog log)
+    : model_(model), detector_(parse_detector_kind(detector)), log_(std::move(log)) {}
+
+void InitialFaces::log(const std::string& line) const {
+  if (log_) log_(line);
+}
 
 InitialFace InitialFaces::resolve(const std::string& init, std::span<const cv::Mat> first_frames,
                                   const std::string& video_name) {
@@ -19,14 +23,15 @@ InitialFace InitialFaces::resolve(const std::string& init, std::span<const cv::M
   const auto frames = first_frames.first(std::min<std::size_t>(first_frames.size(), static_cast<std::size_t>(auto_frames_)));
   const auto found = detector().initialize_sequence(frames, auto_fit_);
   if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
-  std::cerr << tool_ << ": face found in frame 0 of " << video_name << " by " << found->detector << " in "
-            << static_cast<int>(found->detect_ms + 0.5) << " ms, ";
+  std::ostringstream line;
+  line << "face found in frame 0 of " << video_name << " by " << found->detector << " in "
+       << static_cast<int>(found->detect_ms + 0.5) << " ms, ";
   if (found->detection.landmarks68)
-    std::cerr << "68 landmarks of " << auto_->frames_used() << " of " << frames.size()
-              << " frames fitted, frame 0's with rms " << found->face.fit_rms_px << " px\n";
+    line << "68 landmarks of " << auto_->frames_used() << " of " << frames.size() << " frames fitted, frame 0's with rms "
+         << found->face.fit_rms_px << " px";
   else
-    std::cerr << "no landmarks, frontal pose placed in its box" << (auto_->note().empty() ? "" : "; " + auto_->note())
-              << "\n";
+    line << "no landmarks, frontal pose placed in its box" << (auto_->note().empty() ? "" : "; " + auto_->note());
+  log(line.str());
   return found->face;
 }
 
@@ -67,4 +72,4 @@ std::optional<State> InitialFaces::relocate(const cv::Mat& grey, const InitialFa
   return found->face.state;
 }
 
-}  // namespace face::tools
+}  // namespace face

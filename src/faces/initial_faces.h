@@ -1,8 +1,8 @@
 #pragma once
-// A tool's --init for one video: an INIT.json (resolve_init), or "auto",
-// which finds the face in frame 0 with a detector (detect/auto_init.h), loaded
-// on first use and then kept for the other videos; and the same detector
-// finding a lost face again (MultiTracker's relocator).
+// A source's --init: an INIT.json (resolve_init), or "auto", which finds the
+// face in frame 0 with a detector (detect/auto_init.h), loaded on first use
+// and then kept for the other sources; and the same detector finding a lost
+// face again (MultiTracker's relocator).
 
 #include "detect/auto_init.h"
 #include "model/candide_model.h"
@@ -10,19 +10,23 @@
 
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-namespace face::tools {
+namespace face {
+
+// Receives one line worth telling the user (a face found, how); the caller
+// decides where it goes (a tool's standard error, the library's log).
+using FacesLog = std::function<void(const std::string& line)>;
 
 class InitialFaces {
  public:
-  // `detector`: auto, dlib or haar (used only by --init auto); `tool` names
-  // the tool in what it reports on standard error.
-  InitialFaces(const CandideModel& model, const std::string& detector, std::string tool);
+  // `detector`: auto, dlib or haar (used only by --init auto); `log` may be empty.
+  InitialFaces(const CandideModel& model, const std::string& detector, FacesLog log);
 
   // The face at first_frames[0] (frame 0 of `video_name`): from an INIT.json,
   // or with auto found by the detector, its shape fitted to the landmarks of
@@ -49,11 +53,13 @@ class InitialFaces {
 
   // The detector and model fit behind auto, loaded on first use.
   AutoInitializer& detector();
+  void log(const std::string& line) const;
+  const CandideModel& model() const { return model_; }
 
  private:
   const CandideModel& model_;
   DetectorKind detector_;
-  std::string tool_;
+  FacesLog log_;
 
   std::unique_ptr<AutoInitializer> auto_;
   int relocations_ = 0;
@@ -61,4 +67,4 @@ class InitialFaces {
   LandmarkSequenceFitOptions auto_fit_;
 };
 
-}  // namespace face::tools
+}  // namespace face
