@@ -24,7 +24,7 @@ namespace {
 struct Track {
   py::array_t<float> pose, animation, vertices, confidence;
   py::array_t<bool> success, relocated, retrained;
-  py::array_t<std::int32_t> frame;
+  py::array_t<std::int32_t> frame, face_id;
   py::list loss;  // why each row was lost ("none" when it was not)
   double fps = 0;
   std::string backend;
@@ -44,6 +44,7 @@ Track track_of(const std::vector<cca_tracker::FrameResult>& rows) {
   t.relocated = py::array_t<bool>(n);
   t.retrained = py::array_t<bool>(n);
   t.frame = py::array_t<std::int32_t>(n);
+  t.face_id = py::array_t<std::int32_t>(n);
   auto pose = t.pose.mutable_unchecked<2>();
   auto animation = t.animation.mutable_unchecked<2>();
   auto points = t.vertices.mutable_unchecked<3>();
@@ -52,6 +53,7 @@ Track track_of(const std::vector<cca_tracker::FrameResult>& rows) {
   auto relocated = t.relocated.mutable_unchecked<1>();
   auto retrained = t.retrained.mutable_unchecked<1>();
   auto frame = t.frame.mutable_unchecked<1>();
+  auto face_id = t.face_id.mutable_unchecked<1>();
   for (py::ssize_t i = 0; i < n; ++i) {
     const cca_tracker::FrameResult& r = rows[static_cast<size_t>(i)];
     for (int k = 0; k < cca_tracker::kPoseSize; ++k) pose(i, k) = r.pose[k];
@@ -66,6 +68,7 @@ Track track_of(const std::vector<cca_tracker::FrameResult>& rows) {
     relocated(i) = r.relocated;
     retrained(i) = r.retrained;
     frame(i) = r.frame;
+    face_id(i) = r.face_id;
     t.loss.append(std::string(cca_tracker::to_string(r.loss)));
   }
   return t;
@@ -222,26 +225,56 @@ class PyTracker {
   std::mutex mutex_;
 };
 
+// What track_video takes besides the video, its start and the model.
+struct VideoArguments {
+  std::string backend, device, detector;
+  bool relocate = true;
+  int variant = 3, iterations = 5;
+  float alpha = 0.99f;
+  bool train_invariance = true;
+  cca_tracker::VideoOptions video;
+};
+
 // A whole file through the library's track_video, the GIL released meanwhile.
-cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object& init, const std::string& backend,
-                                        const py::object& model, const std::string& device,
-                                        const std::string& detector, bool relocate, int max_frames, int variant,
-                                        const py::object& log) {
+cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object& init, const py::object& model,
+                                        const VideoArguments& a, const py::object& log) {
   const std::string video = path_of(path);
   const cca_tracker::Start start = start_of(init);
   const cca_tracker::Model loaded = model_of(model);
-  const cca_tracker::Options options = with_log(
-      {.backend = backend, .device = device, .detector = detector, .relocate = relocate, .variant = variant, .log = nullptr},
-      log);
+  const cca_tracker::Options options =
+      with_log({.backend = a.backend, .device = a.device, .detector = a.detector, .relocate = a.relocate,
+                .variant = a.variant, .iterations = a.iterations, .alpha = a.alpha,
+                .train_invariance = a.train_invariance, .log = nullptr},
+               log);
   py::gil_scoped_release unlocked;
-  return cca_tracker::track_video(video, start, loaded, options, max_frames);
+  return cca_tracker::track_video(video, start, loaded, options, a.video);
 }
 
+VideoArguments video_arguments(const std::string& backend, const std::string& device, const std::string& detector,
+                               bool relocate, int max_frames, int variant, int iterations, float alpha,
+                               bool train_invariance, int max_faces, int detect_every, int forget_after,
+                               int init_frames) {
+  VideoArguments a{backend, device, detector, relocate, variant, iterations, alpha, train_invariance, {}};
+  a.video.max_frames = max_frames;
+  a.video.max_faces = max_faces;
+  a.video.detect_every = detect_every;
+  a.video.forget_after = forget_after;
+  a.video.init_frames = init_frames;
+  return a;
+}
+
+// The keyword arguments of track_video and track_video_csv after the video, init, backend and model.
+#define CCA_VIDEO_PARAMETERS                                                                                       \
+  const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
+      int iterations, float alpha, bool train_invariance, int max_faces, int detect_every, int forget_after,       \
+      int init_frames, const py::object &log
+#define CCA_VIDEO_ARGUMENTS                                                                                        \
+  video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, train_invariance,  \
+                  max_faces, detect_every, forget_after, init_frames)
+
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
-                  const std::string& device, const std::string& detector, bool relocate, int max_frames, int variant,
-                  const py::object& log) {
-  const cca_tracker::VideoTrack result =
-      run_track_video(path, init, backend, model, device, detector, relocate, max_frames, variant, log);
+                  CCA_VIDEO_PARAMETERS) {
+  const cca_tracker::VideoTrack result = run_track_video(path, init, model, CCA_VIDEO_ARGUMENTS, log);
   Track t = track_of(result.frames);
   t.fps = result.fps;
   t.backend = result.backend;
@@ -254,7 +287,7 @@ Track track_video(const py::object& path, const py::object& init, const std::str
 // a summary of the run needs; no per-frame arrays.
 struct VideoCsv {
   py::bytes text;
-  int frames = 0, lost = 0;
+  int frames = 0, rows = 0, faces = 0, lost = 0;
   double fps = 0;
   std::string backend;
   bool ended_early = false;
@@ -262,10 +295,8 @@ struct VideoCsv {
 };
 
 VideoCsv track_video_csv(const py::object& path, const py::object& init, const std::string& backend,
-                         const py::object& model, const std::string& device, const std::string& detector,
-                         bool relocate, int max_frames, int variant, const py::object& log) {
-  const cca_tracker::VideoTrack result =
-      run_track_video(path, init, backend, model, device, detector, relocate, max_frames, variant, log);
+                         const py::object& model, CCA_VIDEO_PARAMETERS) {
+  const cca_tracker::VideoTrack result = run_track_video(path, init, model, CCA_VIDEO_ARGUMENTS, log);
   std::string text;
   {
     py::gil_scoped_release unlocked;
@@ -273,7 +304,9 @@ VideoCsv track_video_csv(const py::object& path, const py::object& init, const s
   }
   VideoCsv out;
   out.text = py::bytes(text);
-  out.frames = static_cast<int>(result.frames.size());
+  out.frames = result.frame_count;
+  out.rows = static_cast<int>(result.frames.size());
+  out.faces = result.face_count;
   for (const cca_tracker::FrameResult& r : result.frames) out.lost += !r.success;
   out.fps = result.fps;
   out.backend = result.backend;
@@ -319,7 +352,7 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Track>(m, "Track",
                     "Tracking results, one row per frame (track_video) or per stream (Tracker.track): pose (N x 6: "
                     "rx ry rz in degrees, tx ty tz in model units), animation (N x 9, ANIMATION_UNITS order), "
-                    "vertices (N x 113 x 2, image pixels), success, confidence, frame, relocated, retrained (N), "
+                    "vertices (N x 113 x 2, image pixels), success, confidence, frame, face_id, relocated, retrained (N), "
                     "loss (N reasons, 'none' when tracked).")
       .def_readonly("pose", &Track::pose)
       .def_readonly("animation", &Track::animation)
@@ -327,6 +360,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("success", &Track::success)
       .def_readonly("confidence", &Track::confidence)
       .def_readonly("frame", &Track::frame)
+      .def_readonly("face_id", &Track::face_id, "which face of the video each row is (track_video with max_faces > 1)")
       .def_readonly("relocated", &Track::relocated)
       .def_readonly("retrained", &Track::retrained)
       .def_readonly("loss", &Track::loss)
@@ -368,7 +402,9 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<VideoCsv>(m, "VideoCsv", "A video's TRACK.csv (track_video_csv) and its counts.")
       .def_readonly("text", &VideoCsv::text, "the TRACK.csv file's bytes, exactly as cca-track writes them")
-      .def_readonly("frames", &VideoCsv::frames, "rows (frames tracked, frame 0 included)")
+      .def_readonly("frames", &VideoCsv::frames, "frames read (frame 0 included)")
+      .def_readonly("rows", &VideoCsv::rows, "TRACK.csv rows: one per face and frame")
+      .def_readonly("faces", &VideoCsv::faces, "faces found (face ids 0 .. faces - 1)")
       .def_readonly("lost", &VideoCsv::lost, "rows with success 0")
       .def_readonly("fps", &VideoCsv::fps)
       .def_readonly("backend", &VideoCsv::backend)
@@ -379,15 +415,23 @@ PYBIND11_MODULE(_core, m) {
         return "<cca_tracker.VideoCsv of " + std::to_string(c.frames) + " rows on " + c.backend + ">";
       });
 
+  // Defaults: cca-track's (and the library's VideoOptions).
+  const cca_tracker::VideoOptions video;
+#define CCA_VIDEO_KEYWORDS                                                                                          \
+  py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0, "variant"_a = 3,  \
+      "iterations"_a = 5, "alpha"_a = 0.99f, "train_invariance"_a = true, "max_faces"_a = video.max_faces,           \
+      "detect_every"_a = video.detect_every, "forget_after"_a = video.forget_after,                                 \
+      "init_frames"_a = video.init_frames, "log"_a = py::none()
   m.def("track_video", &track_video, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
-        py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0,
-        "variant"_a = 3, "log"_a = py::none(),
-        "Tracks a video file (as cca-track does): init is 'auto' (detect the face in frame 0), an INIT.json path, "
-        "or its content as a dict; backend cpu, vulkan or auto; model a path, a Model, or None (the locator). "
-        "Returns a Track with one row per frame.");
+        CCA_VIDEO_KEYWORDS,
+        "Tracks a video file as cca-track does: init is 'auto' (detect the faces in frame 0, each shape fitted over "
+        "the first init_frames frames), an INIT.json path, or its content as a dict; backend cpu, vulkan or auto; "
+        "model a path, a Model, or None (the locator); max_faces, detect_every, forget_after as cca-track's options. "
+        "Returns a Track with one row per face and frame (face_id says which).");
   m.def("track_video_csv", &track_video_csv, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
-        py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0,
-        "variant"_a = 3, "log"_a = py::none(),
+        CCA_VIDEO_KEYWORDS,
         "track_video's run written as TRACK.csv (docs/CONTRACT.md) by the library's writer: the same bytes as "
-        "cca-track's --out for that video and init. Returns a VideoCsv (text as bytes, frames, lost, fps, ...).");
+        "cca-track's --out for that video, init and options. Returns a VideoCsv (text as bytes, frames, rows, faces, "
+        "lost, fps, ...).");
+#undef CCA_VIDEO_KEYWORDS
 }

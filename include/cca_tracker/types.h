@@ -48,6 +48,7 @@ CCA_TRACKER_API std::string_view to_string(LossReason reason);
 // The tracker's answer for one frame of one stream.
 struct FrameResult {
   int frame = 0;  // index in its stream; 0 is the frame the stream was started (trained) on
+  int face_id = 0;  // which face of its video (track_video with several faces); 0 for a Tracker's streams
   bool success = true;
   float confidence = 1;  // in [0, 1]: 1 − normalized appearance residual / √2, halved when lost
   LossReason loss = LossReason::kNone;  // why success is false

@@ -1,7 +1,13 @@
 #pragma once
-// A whole video file tracked in one call (what cca-track does for one video,
-// without writing files): decoded with OpenCV (FFmpeg), converted to grey,
-// the tracker trained on frame 0 at `start` and run on every later frame.
+// A whole video tracked in one call: what cca-track does for one input,
+// without writing files, through the same code (the same rows, byte for byte
+// once written with formats.h). Decoded with OpenCV (FFmpeg) a few frames
+// ahead on a thread of its own, converted to grey; the faces of frame 0
+// found at `start` (Start::automatic(): every face the detector finds, up to
+// max_faces, each shape fitted over the first init_frames frames), the
+// tracker trained on them and run on every later frame; with max_faces > 1,
+// faces that come later are found every detect_every frames, and a face lost
+// for forget_after frames is ended (it keeps its id if it comes back).
 
 #include "cca_tracker/export.h"
 #include "cca_tracker/model.h"
@@ -14,8 +20,28 @@
 
 namespace cca_tracker {
 
+// How a video's faces are found and followed (cca-track's options of the
+// same names; its defaults).
+struct CCA_TRACKER_API VideoOptions {
+  int max_frames = 0;     // track at most this many frames (0: all)
+  int max_faces = 1;      // faces tracked at once, each with its own face_id (1: the one face, never ended)
+  int detect_every = 10;  // max_faces > 1: frames between searches for new faces
+  int forget_after = 50;  // max_faces > 1: lost frames before a face is ended
+  // Start::automatic(): one shape per face fitted to the landmarks of this
+  // many first frames (1: frame 0 alone, as Tracker::add_stream does).
+  int init_frames = 25;
+
+  // Throws Error naming the first field that makes no sense.
+  void check() const;
+};
+
 struct VideoTrack {
-  std::vector<FrameResult> frames;  // one per frame read, frame 0 first
+  // One per face and frame, in frame order and within a frame by face_id
+  // (TRACK.csv's rows); with one face, one per frame read, frame 0 first.
+  // FrameResult::frame is the frame's index in the video.
+  std::vector<FrameResult> frames;
+  int frame_count = 0;              // frames read
+  int face_count = 0;               // faces found (ids 0 .. face_count − 1)
   double fps = 0;                   // as the container says (25 when it does not)
   int width = 0, height = 0;
   std::string backend;              // Tracker::backend_name()
@@ -25,8 +51,12 @@ struct VideoTrack {
   std::string end_message;  // why, when ended_early
 };
 
-// Tracks at most `max_frames` frames (0: all). Throws Error when the video is
-// missing, unreadable or empty, or as Tracker does.
+// Throws Error when the video is missing, unreadable or empty, when the
+// start finds no face, or as Tracker does. `start` may be an INIT.json of
+// several faces ({"faces": [...]}, at most max_faces).
+CCA_TRACKER_API VideoTrack track_video(const std::string& path, const Start& start, const Model& model,
+                                       const Options& options, const VideoOptions& video);
+// The same with VideoOptions' defaults but for `max_frames` (0: all).
 CCA_TRACKER_API VideoTrack track_video(const std::string& path, const Start& start, const Model& model,
                                        const Options& options = {}, int max_frames = 0);
 

@@ -43,7 +43,12 @@ def parse_args(argv):
         epilog="Videos and INIT.json files must be readable at the same absolute paths on every worker (shared "
         "storage); outputs are written here, by this process. Videos whose output exists are skipped unless "
         "--force. Exit status: 0 all tracked, 1 a video failed (the others are written), 2 a video ended early "
-        "(damaged; its rows up to the damage are written, as cca-track does). See docs/SCALING.md.")
+        "(damaged; its rows up to the damage are written, as cca-track does). cca-track's options that make no sense "
+        "for one task per video file are refused: --overlay and --out - (only TRACK.csv comes back from a worker), "
+        "--camera, streams, image folders, --images-fps and --keep-up (inputs are video files), --profile (device "
+        "timing of one process), --photometric-normalize/--photometric-stats/--photometric-train/"
+        "--photometric-augment, --regression-solver and the --init-*-sigma / --init-robust-rounds priors (tuning "
+        "the library does not take). See docs/SCALING.md.")
     where = p.add_mutually_exclusive_group(required=True)
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="a running dask-scheduler")
     where.add_argument("--local", type=_count(1), metavar="N",
@@ -53,7 +58,7 @@ def parse_args(argv):
     p.add_argument("--init", action="append", required=True, metavar="auto|INIT.json",
                    help="the start, as cca-track's --init: once for every video or once per video; {dir} and {stem} "
                    "in a path stand for the video's folder and stem (e.g. '{dir}/{stem}.json'); auto: detect the "
-                   "face in frame 0 (the library's start: frame 0 alone, like cca-track --init-frames 1)")
+                   "faces in frame 0, each shape fitted over the first --init-frames frames, as cca-track")
     p.add_argument("--force", action="store_true", help="track again the videos whose output exists")
     p.add_argument("--backend", default="auto", choices=("auto", "cpu", "vulkan"), help="as cca-track (default auto)")
     p.add_argument("--device", default="", help="Vulkan device index or name part, as cca-track")
@@ -64,10 +69,23 @@ def parse_args(argv):
     p.add_argument("--frames", type=_count(0), default=0, help="track at most this many frames per video (0: all)")
     p.add_argument("--model", default="", help="candide3.wfm on the workers (default: their model locator)")
     p.add_argument("--max-faces", type=_count(1), default=1,
-                   help="faces per video; only 1 for now (several faces are not yet supported here)")
+                   help="faces tracked per video, each with its own face_id (default 1), as cca-track")
+    p.add_argument("--detect-every", type=_count(1), default=10,
+                   help="with --max-faces > 1: frames between searches for new faces (default 10), as cca-track")
+    p.add_argument("--forget-after", type=_count(1), default=50,
+                   help="with --max-faces > 1: lost frames before a face is ended (default 50), as cca-track")
+    p.add_argument("--init-frames", type=_count(1), default=25,
+                   help="--init auto fits each face's shape to the landmarks of this many first frames (default 25; "
+                   "1: frame 0 alone), as cca-track")
+    p.add_argument("--iterations", type=_count(1), default=5, help="iterations per stage and frame, as cca-track")
+    p.add_argument("--alpha", type=float, default=0.99, help="reference update weight of eq. 11, as cca-track")
+    p.add_argument("--train-invariance", action=argparse.BooleanOptionalAction, default=True,
+                   help="train each stage to ignore the others' parameters (default on), as cca-track")
     args = p.parse_args(argv)
-    if args.max_faces != 1:
-        p.error(f"--max-faces {args.max_faces}: several faces per video are not yet supported (only 1)")
+    if args.max_faces > 64:
+        p.error(f"--max-faces {args.max_faces}: at most 64, as cca-track")
+    if args.init_frames > 1000:
+        p.error(f"--init-frames {args.init_frames}: at most 1000, as cca-track")
     if len(args.init) not in (1, len(args.videos)):
         p.error(f"give one --init for every video ({len(args.videos)}) or one for all, not {len(args.init)}")
     return args
@@ -191,7 +209,10 @@ def run(args):
         return 0
 
     options = {"backend": args.backend, "device": args.device, "detector": args.detector,
-               "relocate": args.relocate, "max_frames": args.frames, "variant": args.variant}
+               "relocate": args.relocate, "max_frames": args.frames, "variant": args.variant,
+               "iterations": args.iterations, "alpha": args.alpha, "train_invariance": args.train_invariance,
+               "max_faces": args.max_faces, "detect_every": args.detect_every, "forget_after": args.forget_after,
+               "init_frames": args.init_frames}
     cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True,
                            dashboard_address=None) if args.local else None
     try:  # the summary is written whatever happens: it records what is on disk

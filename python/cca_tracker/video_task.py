@@ -15,7 +15,8 @@ import time
 import cca_tracker
 
 # The options track_video_csv takes besides the video and its start.
-TRACK_OPTIONS = ("backend", "device", "detector", "relocate", "max_frames", "variant")
+TRACK_OPTIONS = ("backend", "device", "detector", "relocate", "max_frames", "variant", "iterations", "alpha",
+                 "train_invariance", "max_faces", "detect_every", "forget_after", "init_frames")
 
 _models = {}  # model path ("" for the locator) -> Model, loaded once per worker process
 _models_lock = threading.Lock()
@@ -41,8 +42,8 @@ def _worker_name():
 def track_one(video, init, model="", options=None):
     """Tracks `video` (an absolute path every worker can read) from `init`
     ("auto", an INIT.json path or its content as a dict). Returns a dict:
-    csv (bytes, as cca-track writes them), frames, lost, wall_s, worker, host,
-    backend, ended_early, end_message."""
+    csv (bytes, as cca-track writes them), frames, rows, faces, lost, wall_s,
+    worker, host, backend, ended_early, end_message."""
     options = dict(options or {})
     unknown = set(options) - set(TRACK_OPTIONS)
     if unknown:
@@ -52,6 +53,8 @@ def track_one(video, init, model="", options=None):
     return {
         "csv": result.text,
         "frames": result.frames,
+        "rows": result.rows,
+        "faces": result.faces,
         "lost": result.lost,
         "wall_s": time.monotonic() - start,
         "worker": _worker_name(),

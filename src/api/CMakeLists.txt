@@ -13,9 +13,12 @@ add_library(cca_tracker SHARED
   frames.cpp
   model.cpp
   options.cpp
+  results.cpp
+  sources.cpp
   start.cpp
   start_resolver.cpp
   tracker.cpp
+  tracker_core.cpp
   types.cpp
   video.cpp
 )
@@ -35,6 +38,7 @@ target_sources(cca_tracker PUBLIC FILE_SET HEADERS
     ${api_header_dir}/formats.h
     ${api_header_dir}/model.h
     ${api_header_dir}/options.h
+    ${api_header_dir}/sources.h
     ${api_header_dir}/start.h
     ${api_header_dir}/tracker.h
     ${api_header_dir}/types.h
@@ -42,7 +46,7 @@ target_sources(cca_tracker PUBLIC FILE_SET HEADERS
     ${api_header_dir}/video.h
     ${api_generated_dir}/cca_tracker/export.h)
 target_compile_features(cca_tracker PUBLIC cxx_std_20)  # std::span in tracker.h
-target_link_libraries(cca_tracker PUBLIC opencv_core PRIVATE face_backend_choice facedetect facetrack cca_warnings)
+target_link_libraries(cca_tracker PUBLIC opencv_core PRIVATE face_backend_choice facefaces facetrack cca_warnings)
 target_compile_definitions(cca_tracker PRIVATE CCA_TRACKER_VERSION="${PROJECT_VERSION}")
 set_target_properties(cca_tracker PROPERTIES
   EXPORT_NAME tracker

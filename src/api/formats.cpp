@@ -15,6 +15,7 @@ face::TrackRow row_of(const FrameResult& r, double timestamp_s) {
   row.timestamp = timestamp_s;
   row.success = r.success;
   row.confidence = r.confidence;
+  row.face_id = r.face_id;
   for (int k = 0; k < kPoseSize; ++k) row.state[k] = r.pose[k];
   for (int k = 0; k < kAnimationSize; ++k) row.state[kPoseSize + k] = r.animation[k];
   row.vertices_in_image.reserve(r.vertices.size());

@@ -17,15 +17,18 @@ std::vector<Eigen::Vector2f> eigen_points(const std::vector<Point2>& points) {
 
 }  // namespace
 
-StartResolver::StartResolver(const face::CandideModel& model, const Options& options)
-    : model_(model), options_(options) {}
+StartResolver::StartResolver(const face::CandideModel& model, face::InitialFaces& initial, const Options& options)
+    : model_(model), initial_(initial), options_(options) {}
 
 face::InitialFace StartResolver::resolve(const Start& start, const cv::Mat& first_grey) {
   face::InitSpec spec;
   switch (start.kind()) {
     case Start::Kind::kAuto: {
-      const auto found = detector().initialize(first_grey);
-      if (!found) throw std::runtime_error("no face found in the first frame (" + detector().why_not() + ")");
+      face::AutoInitializer& detector = initial_.detector();
+      if (!told_note_ && !detector.note().empty()) log(detector.note());
+      told_note_ = true;
+      const auto found = detector.initialize(first_grey);
+      if (!found) throw std::runtime_error("no face found in the first frame (" + detector.why_not() + ")");
       log("face found by " + std::string(found->detector) + " in " + std::to_string(static_cast<int>(found->detect_ms)) +
           " ms" + (found->detection.landmarks68 ? ", 68 landmarks fitted" : ", frontal pose placed in its box"));
       return found->face;
@@ -42,23 +45,20 @@ face::InitialFace StartResolver::resolve(const Start& start, const cv::Mat& firs
   return face::resolve_init(spec, model_, first_grey.size());
 }
 
-std::optional<face::State> StartResolver::relocate(const cv::Mat& grey, const face::InitialFace& known) {
-  face::InitSpec spec;
-  spec.camera = known.camera;
-  spec.shape_units = known.shape_units;
-  const auto found = detector().initialize(grey, spec);
-  if (!found) return std::nullopt;
-  return found->face.state;
-}
-
-face::AutoInitializer& StartResolver::detector() {
-  if (!detector_) {
-    face::AutoInitOptions options;
-    options.detector = face::parse_detector_kind(options_.detector);
-    detector_ = std::make_unique<face::AutoInitializer>(model_, options);
-    if (!detector_->note().empty()) log(detector_->note());
+std::vector<face::InitialFace> StartResolver::resolve_faces(const Start& start, const cv::Mat& first_grey) {
+  switch (start.kind()) {
+    case Start::Kind::kInitFile: return initial_.resolve_faces(start.text(), std::span(&first_grey, 1), start.text());
+    case Start::Kind::kInitJson: {
+      std::vector<face::InitialFace> faces;
+      for (const face::InitSpec& spec : face::parse_init_faces(start.text(), "INIT.json text"))
+        faces.push_back(face::resolve_init(spec, model_, first_grey.size()));
+      return faces;
+    }
+    case Start::Kind::kAuto:
+    case Start::Kind::kLandmarks68:
+    case Start::Kind::kVertices: break;
   }
-  return *detector_;
+  return {resolve(start, first_grey)};
 }
 
 void StartResolver::log(const std::string& line) const {

@@ -1,37 +1,36 @@
 #pragma once
 // Turns a public Start into the tracker's InitialFace on a stream's first
-// frame, and finds a lost face again (MultiTracker's relocator). The face
-// detector, whose models take seconds to load, is loaded on first use and
-// shared by every stream of a Tracker.
+// frame. The face detector, whose models take seconds to load, is
+// InitialFaces' (faces/initial_faces.h): loaded on first use and shared by
+// every stream of a Tracker, which also finds lost faces again with it.
 
 #include "cca_tracker/options.h"
 #include "cca_tracker/start.h"
-#include "detect/auto_init.h"
+#include "faces/initial_faces.h"
 #include "init/init_fit.h"
 
-#include <memory>
-#include <optional>
+#include <vector>
 
 namespace cca_tracker::detail {
 
 class StartResolver {
  public:
-  // `model` and `options` must outlive this object.
-  StartResolver(const face::CandideModel& model, const Options& options);
+  // `model`, `initial` and `options` must outlive this object.
+  StartResolver(const face::CandideModel& model, face::InitialFaces& initial, const Options& options);
 
   // Throws (std::runtime_error, std::invalid_argument) when it cannot.
   face::InitialFace resolve(const Start& start, const cv::Mat& first_grey);
-  // Where `grey` shows the face of the person of `known` (same camera and
-  // shape units), or nothing.
-  std::optional<face::State> relocate(const cv::Mat& grey, const face::InitialFace& known);
+  // The faces of a start that is not automatic: an INIT.json (file or text)
+  // may hold several ({"faces": [...]}), the other kinds one.
+  std::vector<face::InitialFace> resolve_faces(const Start& start, const cv::Mat& first_grey);
 
  private:
-  face::AutoInitializer& detector();
   void log(const std::string& line) const;
 
   const face::CandideModel& model_;
+  face::InitialFaces& initial_;
   const Options& options_;
-  std::unique_ptr<face::AutoInitializer> detector_;
+  bool told_note_ = false;  // why auto did not get dlib, said once
 };
 
 }  // namespace cca_tracker::detail

@@ -1,33 +1,18 @@
 #include "cca_tracker/tracker.h"
 
-#include "api/backend_choice.h"
 #include "api/errors.h"
 #include "api/frames.h"
 #include "api/model_data.h"
+#include "api/results.h"
 #include "api/start_resolver.h"
-#include "api/tracker_options.h"
-#include "backend/vulkan/vulkan_backend.h"
+#include "api/tracker_core.h"
 #include "track/multi_tracker.h"
 
-#include <optional>
-#include <stdexcept>
+#include <memory>
 #include <string>
 
 namespace cca_tracker {
 namespace {
-
-LossReason public_loss(face::LossReason reason) {
-  switch (reason) {
-    case face::LossReason::kNone: return LossReason::kNone;
-    case face::LossReason::kNumeric: return LossReason::kNumeric;
-    case face::LossReason::kImplausiblePose: return LossReason::kImplausiblePose;
-    case face::LossReason::kOutOfFrame: return LossReason::kOutOfFrame;
-    case face::LossReason::kResidual: return LossReason::kResidual;
-    case face::LossReason::kTraining: break;  // track() waits for every stream's model
-  }
-  throw std::logic_error("internal: a frame that was not tracked (" + std::string(face::to_string(reason)) +
-                         ") reached the API");
-}
 
 std::string stream_frame(int stream) { return "the frame of stream " + std::to_string(stream); }
 
@@ -43,15 +28,16 @@ struct Tracker::Impl {
     FrameResult latest;
   };
 
-  Impl(const Model& m, const Options& o) : model(m), options(o), starts(model.data().model, options) {
-    options.check();
-    const face::BackendLog log = options.log;
-    auto backend = face::choose_backend(options.backend, options.device, model.data().layouts, log);
-    backend_name = backend->name();
-    if (const vkc::DeviceInfo* device = face::vulkan_device_of(*backend)) backend_name += " (" + device->name + ")";
-    tracker.emplace(detail::tracker_options(options), std::move(backend), model.data().layouts);
+  Impl(const Model& m, const Options& o)
+      : model(m), options(o), initial(model.data().model, options.detector, [this](const std::string& line) {
+          if (options.log) options.log(line);
+        }),
+        starts(model.data().model, initial, options) {
+    detail::TrackerCore core = detail::make_tracker_core(model, options);
+    tracker = std::move(core.tracker);
+    backend_name = std::move(core.backend_name);
     if (options.relocate)
-      tracker->set_relocator([this](int s, const cv::Mat& grey) { return starts.relocate(grey, streams.at(s).start); });
+      tracker->set_relocator([this](int s, const cv::Mat& grey) { return initial.relocate(grey, streams.at(s).start); });
   }
 
   int add(const Start& start, const cv::Mat& first, const cv::Mat& first_grey) {
@@ -94,19 +80,8 @@ struct Tracker::Impl {
   }
 
   FrameResult result_of(const face::TrackedFrame& t, int s, int frame) {
-    FrameResult r;
-    r.frame = frame;
-    r.success = t.success;
-    r.confidence = t.confidence;
-    r.loss = public_loss(t.loss);
-    for (int k = 0; k < kPoseSize; ++k) r.pose[k] = t.state[k];
-    for (int k = 0; k < kAnimationSize; ++k) r.animation[k] = t.state[kPoseSize + k];
     tracker->geometry(s).vertices_in_image(t.state, tracker->camera(s), vertices);
-    r.vertices.reserve(vertices.size());
-    for (const Eigen::Vector2f& v : vertices) r.vertices.push_back({v.x(), v.y()});
-    r.relocated = t.relocated;
-    r.retrained = t.retrained;
-    return r;
+    return detail::frame_result(t, frame, 0, vertices);
   }
 
   const Stream& stream(int s) const {
@@ -117,9 +92,10 @@ struct Tracker::Impl {
 
   Model model;
   Options options;
-  detail::StartResolver starts;  // reads `model` and `options`, declared before it
+  face::InitialFaces initial;    // the detector: starts and relocation
+  detail::StartResolver starts;  // reads `model`, `initial` and `options`, declared before it
   std::string backend_name;
-  std::optional<face::MultiTracker> tracker;
+  std::unique_ptr<face::MultiTracker> tracker;
   std::vector<Stream> streams;
   std::vector<Eigen::Vector2f> vertices;  // scratch for result_of
 };

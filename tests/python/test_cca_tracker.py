@@ -1,4 +1,5 @@
-"""The cca_tracker Python module: the same numbers as cca-track, several
+"""The cca_tracker Python module: the same numbers as cca-track (one face
+from INIT.json or --init auto, two faces with --max-faces 2), several
 streams fed NumPy frames, Python exceptions with the library's message, and
 other threads running while it tracks. Needs CCA_SYNTH_EXE and CCA_TRACK_EXE
 (set by ctest) and the Candide model where the locator finds it."""
@@ -32,6 +33,16 @@ def seq(tmp_path_factory):
 @pytest.fixture(scope="module")
 def other_seq(tmp_path_factory):
     return synthesize(tmp_path_factory.mktemp("b") / "seq", 9)
+
+
+@pytest.fixture(scope="module")
+def two_faces(tmp_path_factory):
+    """Two crossing faces, small frames (cca-synth's crossing takes 100 frames; 40 are tracked)."""
+    folder = tmp_path_factory.mktemp("two") / "seq"
+    subprocess.run([os.environ["CCA_SYNTH_EXE"], "--out", str(folder), "--faces", "2", "--scenario", "cross",
+                    "--frames", "100", "--width", "320", "--height", "240", "--face-px", "80", "--seed", "8"],
+                   check=True, capture_output=True)
+    return folder
 
 
 def read_track_csv(path):
@@ -105,6 +116,30 @@ def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
     assert isinstance(got.text, bytes) and got.text == out.read_bytes()
     assert got.frames == 5 and got.lost == 0 and got.fps > 0 and not got.ended_early
     assert got.backend.startswith("cpu")
+
+
+def cca_track_csv(video, out, *flags):
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(video), "--out", str(out), "--backend", "cpu", *flags],
+                   check=True, capture_output=True)
+    return out.read_bytes()
+
+
+def test_track_video_csv_is_cca_tracks_file_with_auto_and_two_faces(seq, two_faces, tmp_path):
+    # --init auto: one shape fitted over the first 25 frames (here all 8), as cca-track.
+    expected = cca_track_csv(seq / "video.mp4", tmp_path / "auto.csv", "--init", "auto")
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init="auto", backend="cpu")
+    assert got.text == expected and got.frames == FRAMES and got.rows == FRAMES and got.faces == 1
+
+    expected = cca_track_csv(two_faces / "video.mp4", tmp_path / "two.csv", "--init", "auto", "--max-faces", "2",
+                             "--detect-every", "5", "--frames", "40")
+    got = cca_tracker.track_video_csv(two_faces / "video.mp4", init="auto", backend="cpu", max_faces=2,
+                                      detect_every=5, max_frames=40)
+    assert got.text == expected
+    assert got.frames == 40 and got.faces == 2 and got.rows == 80
+    track = cca_tracker.track_video(two_faces / "video.mp4", init="auto", backend="cpu", max_faces=2,
+                                    detect_every=5, max_frames=40)
+    assert sorted(set(track.face_id.tolist())) == [0, 1] and len(track) == 80
+    assert_same(track, read_track_csv(tmp_path / "two.csv"))
 
 
 def test_tracker_streams_fed_numpy_frames(seq, other_seq):

@@ -1,6 +1,7 @@
 """python3 -m cca_tracker.distributed on a real Dask cluster on loopback: a
-scheduler and two workers started here, six synthetic videos, one worker
-killed (SIGKILL) while it tracks. Every output must be byte for byte the
+scheduler and two workers started here, six synthetic videos (one of two
+faces, all tracked with --max-faces 2), one worker killed (SIGKILL) while
+it tracks. Every output must be byte for byte the
 TRACK.csv cca-track writes for the same video and INIT.json, the killed
 worker's video tracked again by the other, no temporary file left, and a
 second run skip what is complete. Needs CCA_SYNTH_EXE and CCA_TRACK_EXE (set
@@ -19,6 +20,7 @@ distributed = pytest.importorskip("distributed")
 
 VIDEOS = 6
 FRAMES = 40  # a few hundred ms of tracking each: time to see a task running and kill its worker
+TWO_FACES = 5  # the video of two faces
 PROG = [sys.executable, "-m", "cca_tracker.distributed"]
 
 
@@ -29,15 +31,20 @@ def videos(tmp_path_factory):
     out = []
     for k in range(VIDEOS):
         folder = root / f"seq{k}"
+        two = k == TWO_FACES
+        size = ["--faces", "2", "--scenario", "still", "--width", "320", "--height", "240"] if two else \
+            ["--width", "240", "--height", "192"]
         subprocess.run([os.environ["CCA_SYNTH_EXE"], "--out", str(folder), "--frames", str(FRAMES), "--seed",
-                        str(20 + k), "--width", "240", "--height", "192", "--face-px", "80"],
-                       check=True, capture_output=True)
+                        str(20 + k), "--face-px", "80", *size], check=True, capture_output=True)
+        if two:  # one INIT.json of both faces
+            faces = [json.loads((folder / f"init_{face}.json").read_text()) for face in (0, 1)]
+            (folder / "init.json").write_text(json.dumps({"faces": faces}))
         video = root / f"seq{k}.mp4"
         (folder / "video.mp4").rename(video)
         out.append((video, folder / "init.json", root / f"expected{k}.csv"))
     # One cca-track run for the six (its streams are tracked as they are alone).
     subprocess.run([os.environ["CCA_TRACK_EXE"], *[str(v) for v, _, _ in out], "--init", *[str(i) for _, i, _ in out],
-                    "--out", *[str(e) for _, _, e in out], "--backend", "cpu", "--no-relocate"],
+                    "--out", *[str(e) for _, _, e in out], "--backend", "cpu", "--no-relocate", "--max-faces", "2"],
                    check=True, capture_output=True)
     return out
 
@@ -126,7 +133,7 @@ def test_tracks_every_video_as_cca_track_does_though_a_worker_dies(videos, clust
     env = dict(os.environ, LP_NUM_THREADS="1")
     # --no-relocate (passed through as cca-track's): no detector to load when a frame is lost.
     command = PROG + ["--scheduler", cluster.address, "--out", str(out), "--backend", "cpu", "--no-relocate",
-                      "--init", "{dir}/{stem}/init.json"]
+                      "--max-faces", "2", "--init", "{dir}/{stem}/init.json"]
     # The videos are seq<k>.mp4 beside their folders seq<k>/ with init.json; the template finds each one's.
     for video, init, _ in videos:
         assert init == video.parent / video.stem / "init.json"
@@ -145,6 +152,8 @@ def test_tracks_every_video_as_cca_track_does_though_a_worker_dies(videos, clust
     assert sorted(summary) == [f"seq{k}" for k in range(VIDEOS)]
     for stem, entry in summary.items():
         assert entry["frames"] == FRAMES and entry["wall_s"] > 0, entry
+        faces = 2 if stem == f"seq{TWO_FACES}" else 1
+        assert entry["faces"] == faces and entry["rows"] == faces * FRAMES, entry
         assert entry["worker"] in (survivor, killed_address), entry
     # What the killed worker had was tracked again, by the survivor.
     rerun = [key.split("-")[2] for key in killed_keys]
@@ -171,7 +180,7 @@ def test_bad_input_fails_with_one_line_and_writes_nothing(videos, tmp_path):
     same_stem = subprocess.run(PROG + ["--local", "1", "--out", str(out), "--init", "auto", video, video],
                                capture_output=True, text=True)
     assert same_stem.returncode == 1 and "would both write seq0.csv" in same_stem.stderr, same_stem.stderr
-    faces = subprocess.run(PROG + ["--local", "1", "--out", str(out), "--init", "auto", "--max-faces", "2", video],
+    faces = subprocess.run(PROG + ["--local", "1", "--out", str(out), "--init", "auto", "--max-faces", "65", video],
                            capture_output=True, text=True)
-    assert faces.returncode == 2 and "not yet supported" in faces.stderr, faces.stderr
+    assert faces.returncode == 2 and "at most 64" in faces.stderr, faces.stderr
     assert not out.exists() or not any(out.iterdir())
