@@ -23,7 +23,7 @@ constexpr guint kDefaultBatchTimeoutMs = 200;
 // The properties, as set (read once when the element starts).
 struct Settings {
   std::string init = "auto", model, backend = "auto", device, location;
-  int max_faces = 1;
+  cca_tracker::VideoOptions faces;  // max-faces, detect-every, forget-after
   guint batch_timeout_ms = kDefaultBatchTimeoutMs;
 };
 
@@ -33,13 +33,23 @@ struct Running {
   std::shared_ptr<ccagst::SharedTracker> tracker;
   std::unique_ptr<ccagst::JsonLinesFile> out;
   std::optional<ccagst::LumaReader> luma;  // from the negotiated caps
-  int stream = -1;                         // in the shared tracker, from the first frame on
+  int source = -1;                         // in the shared tracker, from the first frame on
   int frames = 0;
   double fps = 25;  // from the caps, for buffers without a time stamp
   bool ended = false;
 };
 
-enum Property { kPropInit = 1, kPropModel, kPropBackend, kPropDevice, kPropMaxFaces, kPropLocation, kPropBatchTimeout };
+enum Property {
+  kPropInit = 1,
+  kPropModel,
+  kPropBackend,
+  kPropDevice,
+  kPropMaxFaces,
+  kPropDetectEvery,
+  kPropForgetAfter,
+  kPropLocation,
+  kPropBatchTimeout
+};
 
 }  // namespace
 
@@ -65,7 +75,9 @@ void set_property(GObject* object, guint id, const GValue* value, GParamSpec* sp
     case kPropModel: s.model = text(); break;
     case kPropBackend: s.backend = text(); break;
     case kPropDevice: s.device = text(); break;
-    case kPropMaxFaces: s.max_faces = g_value_get_int(value); break;
+    case kPropMaxFaces: s.faces.max_faces = g_value_get_int(value); break;
+    case kPropDetectEvery: s.faces.detect_every = g_value_get_int(value); break;
+    case kPropForgetAfter: s.faces.forget_after = g_value_get_int(value); break;
     case kPropLocation: s.location = text(); break;
     case kPropBatchTimeout: s.batch_timeout_ms = g_value_get_uint(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, id, spec);
@@ -82,7 +94,9 @@ void get_property(GObject* object, guint id, GValue* value, GParamSpec* spec) {
     case kPropModel: g_value_set_string(value, s.model.c_str()); break;
     case kPropBackend: g_value_set_string(value, s.backend.c_str()); break;
     case kPropDevice: g_value_set_string(value, s.device.c_str()); break;
-    case kPropMaxFaces: g_value_set_int(value, s.max_faces); break;
+    case kPropMaxFaces: g_value_set_int(value, s.faces.max_faces); break;
+    case kPropDetectEvery: g_value_set_int(value, s.faces.detect_every); break;
+    case kPropForgetAfter: g_value_set_int(value, s.faces.forget_after); break;
     case kPropLocation: g_value_set_string(value, s.location.c_str()); break;
     case kPropBatchTimeout: g_value_set_uint(value, s.batch_timeout_ms); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, id, spec);
@@ -110,9 +124,7 @@ gboolean start(GstBaseTransform* trans) {
   GST_OBJECT_UNLOCK(self);
   const Settings& s = running->settings;
   try {
-    if (s.max_faces != 1)
-      throw std::runtime_error("max-faces=" + std::to_string(s.max_faces) +
-                               ": several faces per stream are not yet supported (only 1)");
+    s.faces.check();
     cca_tracker::Start::parse(s.init);  // a bad init fails here, not at the first frame
     if (!s.location.empty()) running->out = std::make_unique<ccagst::JsonLinesFile>(s.location);
     running->tracker = ccagst::SharedTracker::get({s.model, s.backend, s.device});
@@ -132,7 +144,7 @@ void finish(GstCcaTrack* self) {
   Running* r = self->running;
   if (!r || r->ended) return;
   r->ended = true;
-  if (r->stream >= 0) r->tracker->leave(r->stream);
+  if (r->source >= 0) r->tracker->leave(r->source);
   if (r->out) {
     try {
       r->out->commit();
@@ -192,16 +204,18 @@ GstFlowReturn transform_frame_ip(GstVideoFilter* filter, GstVideoFrame* frame) {
     const cca_tracker::GreyImage grey =
         r->luma->read(static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)), width, height,
                       GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0));
-    cca_tracker::FrameResult result;
-    if (r->stream < 0) {
-      r->stream = r->tracker->start(cca_tracker::Start::parse(r->settings.init), grey, result);
-      GST_INFO_OBJECT(self, "stream %d of the shared tracker on %s", r->stream, r->tracker->backend_name().c_str());
-    } else result = r->tracker->track(r->stream, grey, std::chrono::milliseconds(r->settings.batch_timeout_ms));
-    result.frame = r->frames;  // the element's own count (the shared tracker's may run ahead when it sat out)
     const double timestamp = timestamp_of(self, frame->buffer, *r);
-    constexpr int kFace = 0;
-    ccagst::attach_face_meta(frame->buffer, result, kFace, timestamp, width, height);
-    if (r->out) r->out->write(cca_tracker::track_json_line(result, timestamp, kFace));
+    cca_tracker::SourceRows rows;
+    if (r->source < 0) {
+      r->source = r->tracker->start(cca_tracker::Start::parse(r->settings.init), grey, r->settings.faces, rows);
+      GST_INFO_OBJECT(self, "source %d of the shared tracker on %s", r->source, r->tracker->backend_name().c_str());
+    } else {
+      rows = r->tracker->track(r->source, grey, timestamp, std::chrono::milliseconds(r->settings.batch_timeout_ms));
+    }
+    for (const cca_tracker::FrameResult& face : rows.faces) {
+      ccagst::attach_face_meta(frame->buffer, face, face.face_id, timestamp, width, height);
+      if (r->out) r->out->write(cca_tracker::track_json_line(face, timestamp, face.face_id));
+    }
     ++r->frames;
   } catch (const std::exception& e) {
     post_error(self, e.what());
@@ -217,6 +231,14 @@ void install_string(GObjectClass* klass, Property id, const char* name, const ch
                           static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
 }
 
+void install_int(GObjectClass* klass, Property id, const char* name, const char* blurb, int least, int most,
+                 int fallback) {
+  g_object_class_install_property(
+      klass, id,
+      g_param_spec_int(name, name, blurb, least, most, fallback,
+                       static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
+}
+
 }  // namespace
 
 static void gst_cca_track_class_init(GstCcaTrackClass* klass) {
@@ -225,17 +247,24 @@ static void gst_cca_track_class_init(GstCcaTrackClass* klass) {
   object->get_property = get_property;
   object->finalize = finalize;
   install_string(object, kPropInit, "init", "auto",
-                 "the start: auto (detect the face in the first frame) or an INIT.json path (docs/CONTRACT.md)");
+                 "the start: auto (detect the faces in the first frame, up to max-faces, each fitted on that frame) or "
+                 "an INIT.json path (docs/CONTRACT.md; {\"faces\": [...]} for several)");
   install_string(object, kPropModel, "model", "", "candide3.wfm (empty: $CCA_CANDIDE_MODEL, then the model locator)");
   install_string(object, kPropBackend, "backend", "auto", "cpu, vulkan or auto (a Vulkan GPU when there is one)");
   install_string(object, kPropDevice, "device", "", "Vulkan device index or name part (empty: $CCA_VK_DEVICE, then the best)");
   install_string(object, kPropLocation, "location", "",
                  "write JSON lines here (one object per face and frame, docs/CONTRACT.md), renamed into place at the "
                  "end of the stream; '-': standard output, line by line; empty: none");
-  g_object_class_install_property(
-      object, kPropMaxFaces,
-      g_param_spec_int("max-faces", "max-faces", "faces tracked per stream (only 1 for now)", 1, G_MAXINT, 1,
-                       static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
+  const cca_tracker::VideoOptions faces;
+  install_int(object, kPropMaxFaces, "max-faces",
+              "faces tracked per stream, each with its own face id (the meta's id, the JSON lines' face_id)", 1, 64,
+              faces.max_faces);
+  install_int(object, kPropDetectEvery, "detect-every",
+              "with max-faces > 1: frames between searches for new faces (and faces that come back)", 1, G_MAXINT,
+              faces.detect_every);
+  install_int(object, kPropForgetAfter, "forget-after",
+              "with max-faces > 1: lost frames before a face is ended (its id is kept if it comes back)", 1, G_MAXINT,
+              faces.forget_after);
   g_object_class_install_property(
       object, kPropBatchTimeout,
       g_param_spec_uint("batch-timeout", "batch-timeout",

@@ -1,7 +1,6 @@
 #include "shared_tracker.h"
 
 #include <algorithm>
-#include <cstring>
 #include <utility>
 
 namespace ccagst {
@@ -34,48 +33,35 @@ SharedTracker::SharedTracker(const TrackerConfig& config)
     : tracker_(cca_tracker::Model(config.model), options_of(config)), backend_name_(tracker_.backend_name()) {}
 
 int SharedTracker::start(const cca_tracker::Start& start, const cca_tracker::GreyImage& first,
-                         cca_tracker::FrameResult& result) {
+                         const cca_tracker::VideoOptions& faces, cca_tracker::SourceRows& rows) {
   std::unique_lock lock(mutex_);
-  const int id = tracker_.add_stream(start, first);  // trains: the other streams wait meanwhile
-  if (id != static_cast<int>(streams_.size())) throw cca_tracker::Error("ccatrack: internal: stream ids out of step");
-  Stream& stream = streams_.emplace_back();
-  const size_t row = static_cast<size_t>(first.width);
-  const std::ptrdiff_t stride = first.stride ? first.stride : first.width;
-  stream.last.resize(row * static_cast<size_t>(first.height));
-  for (int y = 0; y < first.height; ++y) std::memcpy(stream.last.data() + row * y, first.data + stride * y, row);
-  stream.last_image = {stream.last.data(), first.width, first.height, first.width};
-  result = tracker_.latest(id);
-  return id;
+  rows = tracker_.add_source(start, first, faces);  // trains: the other sources wait meanwhile
+  if (rows.source != static_cast<int>(sources_.size())) throw cca_tracker::Error("ccatrack: internal: source ids out of step");
+  Source& source = sources_.emplace_back();
+  source.width = first.width;
+  source.height = first.height;
+  return rows.source;
 }
 
-bool SharedTracker::every_live_stream_waiting() const {
-  return std::all_of(streams_.begin(), streams_.end(), [](const Stream& s) { return !s.live || s.pending; });
+bool SharedTracker::every_live_source_waiting() const {
+  return std::all_of(sources_.begin(), sources_.end(), [](const Source& s) { return !s.live || s.pending; });
 }
 
 void SharedTracker::run_batch() {
-  std::vector<cca_tracker::GreyImage> frames;
-  frames.reserve(streams_.size());
-  for (Stream& s : streams_) {
-    s.last_image.data = s.last.data();
-    frames.push_back(s.pending ? *s.pending : s.last_image);
-  }
+  std::vector<cca_tracker::SourceFrame> frames;  // only the sources with a frame: the others sit out
+  for (size_t k = 0; k < sources_.size(); ++k)
+    if (const Source& s = sources_[k]; s.pending)
+      frames.push_back({static_cast<int>(k), cv::Mat(), *s.pending, s.timestamp_s});
   std::string error;
-  std::vector<cca_tracker::FrameResult> results;
+  std::vector<cca_tracker::SourceRows> results;
   try {
     results = tracker_.track(frames);
   } catch (const std::exception& e) {
     error = e.what();
   }
-  for (size_t k = 0; k < streams_.size(); ++k) {
-    Stream& s = streams_[k];
-    if (!s.pending) continue;  // sat out: its result is dropped
-    if (error.empty()) {
-      s.result = std::move(results[k]);
-      const cca_tracker::GreyImage& f = *s.pending;
-      const std::ptrdiff_t stride = f.stride ? f.stride : f.width;
-      for (int y = 0; y < f.height; ++y)
-        std::memcpy(s.last.data() + static_cast<size_t>(f.width) * y, f.data + stride * y, static_cast<size_t>(f.width));
-    }
+  for (size_t i = 0; i < frames.size(); ++i) {
+    Source& s = sources_[static_cast<size_t>(frames[i].source)];
+    if (error.empty()) s.result = std::move(results[i]);
     s.error = error;
     s.done = true;
     s.pending = nullptr;
@@ -84,15 +70,16 @@ void SharedTracker::run_batch() {
   batch_done_.notify_all();
 }
 
-cca_tracker::FrameResult SharedTracker::track(int stream, const cca_tracker::GreyImage& frame,
-                                              std::chrono::milliseconds deadline) {
+cca_tracker::SourceRows SharedTracker::track(int source, const cca_tracker::GreyImage& frame, double timestamp_s,
+                                             std::chrono::milliseconds deadline) {
   std::unique_lock lock(mutex_);
-  Stream& mine = streams_.at(static_cast<size_t>(stream));
-  if (frame.width != mine.last_image.width || frame.height != mine.last_image.height)
-    throw cca_tracker::Error("ccatrack: the frame size changed from " + std::to_string(mine.last_image.width) + "x" +
-                             std::to_string(mine.last_image.height) + " to " + std::to_string(frame.width) + "x" +
+  Source& mine = sources_.at(static_cast<size_t>(source));
+  if (frame.width != mine.width || frame.height != mine.height)
+    throw cca_tracker::Error("ccatrack: the frame size changed from " + std::to_string(mine.width) + "x" +
+                             std::to_string(mine.height) + " to " + std::to_string(frame.width) + "x" +
                              std::to_string(frame.height));
   mine.pending = &frame;
+  mine.timestamp_s = timestamp_s;
   mine.done = false;
   if (!gathering_) {
     gathering_ = true;
@@ -100,13 +87,13 @@ cca_tracker::FrameResult SharedTracker::track(int stream, const cca_tracker::Gre
   }
   const auto give_up = first_waiting_ + deadline;
   while (true) {
-    // `streams_` may grow while this thread waits: look the stream up again.
-    Stream& s = streams_[static_cast<size_t>(stream)];
+    // `sources_` may grow while this thread waits: look the source up again.
+    Source& s = sources_[static_cast<size_t>(source)];
     if (s.done) {
       if (!s.error.empty()) throw cca_tracker::Error(s.error);
-      return s.result;
+      return std::move(s.result);
     }
-    if (every_live_stream_waiting() || std::chrono::steady_clock::now() >= give_up) {
+    if (every_live_source_waiting() || std::chrono::steady_clock::now() >= give_up) {
       run_batch();
       continue;
     }
@@ -114,10 +101,10 @@ cca_tracker::FrameResult SharedTracker::track(int stream, const cca_tracker::Gre
   }
 }
 
-void SharedTracker::leave(int stream) {
+void SharedTracker::leave(int source) {
   std::lock_guard lock(mutex_);
-  streams_.at(static_cast<size_t>(stream)).live = false;
-  batch_done_.notify_all();  // a batch may have been waiting for this stream alone
+  sources_.at(static_cast<size_t>(source)).live = false;
+  batch_done_.notify_all();  // a batch may have been waiting for this source alone
 }
 
 }  // namespace ccagst

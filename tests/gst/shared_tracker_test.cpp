@@ -1,8 +1,9 @@
-// ccatrack's shared tracker against a Tracker of its own per stream: streams
+// ccatrack's shared tracker against a Tracker of its own per stream: sources
 // fed from their own threads in step get exactly the numbers they get alone;
-// a stream that sends nothing holds the others up only until the deadline,
-// and costs them nothing in accuracy (it sits out); equal settings share one
-// tracker, others do not.
+// a source that sends nothing holds the others up only until the deadline,
+// and costs them nothing in accuracy (it sits out of those batches, and its
+// own frames, sent later, are tracked as they would be alone); equal
+// settings share one tracker, others do not.
 #include "shared_tracker.h"
 
 #include <gtest/gtest.h>
@@ -51,6 +52,11 @@ class SharedTrackerTest : public ::testing::Test {
     const cv::Mat& m = greys_[static_cast<size_t>(f)];
     return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
   }
+  static void expect_alone(const ct::SourceRows& rows, int f) {
+    EXPECT_EQ(rows.frame, f);
+    ASSERT_EQ(rows.faces.size(), 1u) << "frame " << f;
+    expect_alone(rows.faces.front(), f);
+  }
   static void expect_alone(const ct::FrameResult& got, int f) {
     const ct::FrameResult& want = alone_[static_cast<size_t>(f)];
     EXPECT_EQ(got.success, want.success) << "frame " << f;
@@ -67,38 +73,42 @@ class SharedTrackerTest : public ::testing::Test {
 
 TEST_F(SharedTrackerTest, StreamsInStepGetTheirNumbersAlone) {
   SharedTracker shared({"", "cpu", ""});
-  ct::FrameResult first;
-  const int a = shared.start(start(), image(0), first);
-  const int b = shared.start(start(), image(0), first);
+  ct::SourceRows first;
+  const int a = shared.start(start(), image(0), {}, first);
+  const int b = shared.start(start(), image(0), {}, first);
+  EXPECT_EQ(first.source, b);
   expect_alone(first, 0);
-  std::vector<ct::FrameResult> from_b;
+  std::vector<ct::SourceRows> from_b;
   std::thread other([&] {
-    for (int f = 1; f < kFrames; ++f) from_b.push_back(shared.track(b, image(f), 60s));
+    for (int f = 1; f < kFrames; ++f) from_b.push_back(shared.track(b, image(f), f / 25.0, 60s));
   });
-  for (int f = 1; f < kFrames; ++f) expect_alone(shared.track(a, image(f), 60s), f);
+  for (int f = 1; f < kFrames; ++f) expect_alone(shared.track(a, image(f), f / 25.0, 60s), f);
   other.join();
   for (int f = 1; f < kFrames; ++f) expect_alone(from_b[static_cast<size_t>(f - 1)], f);
 }
 
 TEST_F(SharedTrackerTest, ASilentStreamIsWaitedForOnlyUntilTheDeadline) {
   SharedTracker shared({"", "cpu", ""});
-  ct::FrameResult first;
-  const int a = shared.start(start(), image(0), first);
-  shared.start(start(), image(0), first);  // live, but never sends a frame
+  ct::SourceRows first;
+  const int a = shared.start(start(), image(0), {}, first);
+  const int late = shared.start(start(), image(0), {}, first);  // live, but sends no frame for a while
   for (int f = 1; f < kFrames; ++f) {
     const auto before = std::chrono::steady_clock::now();
-    expect_alone(shared.track(a, image(f), 30ms), f);
+    expect_alone(shared.track(a, image(f), f / 25.0, 30ms), f);
     EXPECT_GE(std::chrono::steady_clock::now() - before, 30ms) << "frame " << f << " did not wait for the other stream";
   }
+  // Its frames, late, are its own frames 1.. (it sat those batches out, it was not re-tracked).
+  shared.leave(a);
+  for (int f = 1; f < kFrames; ++f) expect_alone(shared.track(late, image(f), f / 25.0, 30ms), f);
 }
 
 TEST_F(SharedTrackerTest, AStreamThatLeftIsNotWaitedFor) {
   SharedTracker shared({"", "cpu", ""});
-  ct::FrameResult first;
-  const int a = shared.start(start(), image(0), first);
-  const int b = shared.start(start(), image(0), first);
+  ct::SourceRows first;
+  const int a = shared.start(start(), image(0), {}, first);
+  const int b = shared.start(start(), image(0), {}, first);
   shared.leave(b);
-  for (int f = 1; f < kFrames; ++f) expect_alone(shared.track(a, image(f), 600s), f);  // would hang otherwise
+  for (int f = 1; f < kFrames; ++f) expect_alone(shared.track(a, image(f), f / 25.0, 600s), f);  // would hang otherwise
 }
 
 TEST_F(SharedTrackerTest, EqualSettingsShareOneTracker) {

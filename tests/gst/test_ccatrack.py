@@ -1,7 +1,9 @@
 """The ccatrack GStreamer element in gst-launch-1.0 pipelines: its JSON lines
 carry the numbers cca-track writes for the same video and INIT.json (to the
-CSV's printed precision), two branches of one pipeline are two streams of one
-shared tracker and each still gets cca-track's numbers, the luma plane of
+CSV's printed precision), and with max-faces=2 on a video of two faces the
+rows of both, with their face ids, that cca-track --max-faces 2 writes; two
+branches of one pipeline are two sources of one shared tracker and each
+still gets cca-track's numbers, the luma plane of
 I420 and NV12 gives them too, and bad settings fail with one clear line
 and no file. The videos are cca-synth's, re-encoded as raw grey AVI so that
 GStreamer and cca-track (FFmpeg) decode the same pixels. Needs GST_LAUNCH,
@@ -15,19 +17,19 @@ import subprocess
 import pytest
 
 
-def synthesize(folder, seed, frames):
+def synthesize(folder, seed, frames, size=("240", "192"), *more):
     """(raw grey video, init.json) of a cca-synth sequence."""
     subprocess.run([os.environ["CCA_SYNTH_EXE"], "--out", str(folder), "--frames", str(frames), "--seed", str(seed),
-                    "--width", "240", "--height", "192", "--face-px", "80"], check=True, capture_output=True)
+                    "--width", size[0], "--height", size[1], "--face-px", "80", *more], check=True, capture_output=True)
     raw = folder / "grey.avi"
     subprocess.run([os.environ["FFMPEG"], "-v", "error", "-i", str(folder / "video.mp4"), "-c:v", "rawvideo",
                     "-pix_fmt", "gray", "-vtag", "Y800", str(raw)], check=True)
     return raw, folder / "init.json"
 
 
-def cca_track(video, init, out):
-    subprocess.run([os.environ["CCA_TRACK_EXE"], str(video), "--init", str(init), "--out", str(out), "--backend", "cpu"],
-                   check=True, capture_output=True)
+def cca_track(video, init, out, *more):
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(video), "--init", str(init), "--out", str(out), "--backend", "cpu",
+                    *more], check=True, capture_output=True)
     with open(out, newline="") as f:
         rows = list(csv.reader(f))
     return [dict(zip(rows[0], row)) for row in rows[1:]]
@@ -68,7 +70,7 @@ def assert_same_numbers(lines, expected):
     """Every JSON line against its TRACK.csv row: floats equal as the CSV prints them."""
     assert len(lines) == len(expected)
     for line, row in zip(lines, expected):
-        assert line["frame"] == int(row["frame"]) and line["face_id"] == 0
+        assert line["frame"] == int(row["frame"]) and line["face_id"] == int(row["face_id"])
         assert line["success"] == int(row["success"])
         assert abs(line["timestamp"] - float(row["timestamp"])) < 1e-6
         for name, value in row.items():
@@ -104,9 +106,22 @@ def test_two_branches_share_one_tracker_and_each_gets_its_numbers(seqs, tmp_path
     run = launch(description, {"GST_DEBUG": "ccatrack:4", "GST_DEBUG_NO_COLOR": "1"})
     assert run.returncode == 0, run.stderr
     # One tracker: the second element to start is its stream 1.
-    assert "stream 0 of the shared tracker" in run.stderr and "stream 1 of the shared tracker" in run.stderr
+    assert "source 0 of the shared tracker" in run.stderr and "source 1 of the shared tracker" in run.stderr
     for (_, _, expected), out in zip(seqs, outs):
         assert_same_numbers(read_lines(out), expected)  # the shorter one ends first; the other goes on
+
+
+def test_two_faces_give_cca_tracks_rows_with_their_ids(tmp_path):
+    # Both faces of frame 0 found by the detector, each fitted on that frame
+    # (the element starts on its first frame alone: cca-track --init-frames 1).
+    video, _ = synthesize(tmp_path / "two", 41, 30, ("320", "240"), "--faces", "2", "--scenario", "still")
+    expected = cca_track(video, "auto", tmp_path / "expected.csv", "--max-faces", "2", "--detect-every", "5",
+                         "--init-frames", "1")
+    assert {row["face_id"] for row in expected} == {"0", "1"}
+    out = tmp_path / "track.jsonl"
+    run = launch(branch(video, "auto", out, extra="max-faces=2 detect-every=5"))
+    assert run.returncode == 0, run.stderr
+    assert_same_numbers(read_lines(out), expected)
 
 
 @pytest.mark.parametrize("luma_format", ["I420", "NV12"])
@@ -124,8 +139,11 @@ def test_luma_plane_of_yuv_gives_cca_tracks_numbers(seqs, tmp_path, luma_format)
 def test_bad_settings_fail_with_one_line_and_no_file(seqs, tmp_path):
     video, init, _ = seqs[0]
     out = tmp_path / "none.jsonl"
-    for extra, message in (("max-faces=2", "not yet supported"), ("", "cannot open INIT.json")):
-        bad_init = init if extra else tmp_path / "missing.json"
-        run = launch(branch(video, bad_init, out, extra=extra))
+    two = tmp_path / "two.json"  # an INIT.json of two faces, for max-faces=1
+    with open(init) as f:
+        face = json.load(f)
+    two.write_text(json.dumps({"faces": [face, face]}))
+    for bad_init, message in ((two, "more than --max-faces 1"), (tmp_path / "missing.json", "cannot open INIT.json")):
+        run = launch(branch(video, bad_init, out))
         assert run.returncode != 0 and message in run.stderr, run.stderr
-    assert not list(tmp_path.iterdir())
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["two.json"]
