@@ -5,5 +5,6 @@ if(TARGET cca_tracker)
 endif()
 # track_video with several faces and --init auto against cca-track's TRACK.csv.
 if(TARGET cca_tracker)
-  cca_add_tool_test(api_video_faces_test SOURCES video_faces_test.cpp LIBS cca_tracker TOOLS cca-synth cca-track)
+  cca_add_tool_test(api_video_faces_test SOURCES video_faces_test.cpp LIBS cca_tracker opencv_videoio
+                    TOOLS cca-synth cca-track)
 endif()

@@ -4,14 +4,14 @@
 #include "cca_tracker/cca_tracker.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
 
-#include <cstdlib>
+#include "tool_runner.h"
+
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -21,37 +21,29 @@ namespace ct = cca_tracker;
 // 25-frame fit (cca-synth's crossing needs 100 frames made; 40 are tracked).
 constexpr int kFrames = 40;
 
-class VideoFaces : public ::testing::Test {
+// Each test in a scratch folder of its own (ctest runs each in a process of
+// its own too), making only the videos it uses.
+class VideoFaces : public face::testing::ToolTest {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("cca_video_faces_test_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
+  void synth(const std::string& name, const std::string& options) const {
+    const face::testing::ToolRun r = run(CCA_SYNTH_EXE, "--out '" + path(name) + "' " + options);
+    ASSERT_EQ(r.status, 0) << r.err;
   }
-  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
-
-  static std::string path(const std::string& name) { return (dir_ / name).string(); }
-  // The videos, made on first use (ctest runs each test in a process of its own).
-  static std::string two_faces() {
+  std::string two_faces() const {
     if (!std::filesystem::exists(path("two")))
-      run(std::string("'") + CCA_SYNTH_EXE + "' --out '" + path("two") + "' --faces 2 --scenario cross --frames 100" +
-          " --width 400 --height 300 --face-px 100 --seed 3");
+      synth("two", "--faces 2 --scenario cross --frames 100 --width 400 --height 300 --face-px 100 --seed 3");
     return path("two/video.mp4");
   }
-  static std::string one_face() {
-    if (!std::filesystem::exists(path("one"))) run(std::string("'") + CCA_SYNTH_EXE + "' --out '" + path("one") + "' --frames 12 --seed 5");
+  std::string one_face() const {
+    if (!std::filesystem::exists(path("one"))) synth("one", "--frames 12 --seed 5");
     return path("one/video.mp4");
   }
-  static void run(const std::string& command) {
-    ASSERT_EQ(std::system((command + " >/dev/null 2>&1").c_str()), 0) << command;
-  }
   // cca-track's TRACK.csv for `video` with `flags`, as bytes.
-  static std::string cca_track(const std::string& video, const std::string& flags, const std::string& name) {
+  std::string cca_track(const std::string& video, const std::string& flags, const std::string& name) const {
     const std::string out = path(name + ".csv");
-    run(std::string("'") + CCA_TRACK_EXE + "' '" + video + "' --out '" + out + "' --backend cpu " + flags);
-    std::ifstream in(out, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    const face::testing::ToolRun r = run(CCA_TRACK_EXE, "'" + video + "' --out '" + out + "' --backend cpu " + flags);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return slurp(out);
   }
   static ct::Options cpu() {
     ct::Options o;
@@ -62,8 +54,6 @@ class VideoFaces : public ::testing::Test {
     static const ct::Model m;
     return m;
   }
-
-  static inline std::filesystem::path dir_;
 };
 
 TEST_F(VideoFaces, TwoCrossingFacesGiveCcaTracksFile) {
@@ -86,12 +76,7 @@ TEST_F(VideoFaces, AnInitFileOfTwoFacesGivesCcaTracksFile) {
   const std::string video = two_faces();
   // One INIT.json of both faces, from cca-synth's init_<id>.json.
   std::ofstream init(path("two/both.json"));
-  for (const char* id : {"0", "1"}) {
-    std::ifstream face(path("two/init_") + id + ".json");
-    std::stringstream text;
-    text << face.rdbuf();
-    init << (id[0] == '0' ? "{\"faces\": [" : ", ") << text.str();
-  }
+  for (const char* id : {"0", "1"}) init << (id[0] == '0' ? "{\"faces\": [" : ", ") << slurp(path("two/init_") + id + ".json");
   init << "]}\n";
   init.close();
   const std::string expected = cca_track(video, "--init '" + path("two/both.json") + "' --max-faces 2 --frames 40", "both");
@@ -122,6 +107,71 @@ TEST_F(VideoFaces, AutoStartFitsTheFirstFramesAsCcaTrackDoes) {
   const std::string frame0_expected = cca_track(video, "--init auto --init-frames 1", "auto1");
   EXPECT_EQ(ct::track_csv(ct::track_video(video, ct::Start::automatic(), model(), cpu(), frame0)), frame0_expected);
   EXPECT_NE(frame0_expected, expected);
+}
+
+TEST_F(VideoFaces, SourcesFedApartGetTheirOwnRowsAsTrackVideo) {
+  // Two sources of one SourceTracker: a video of two faces fed every round,
+  // a video of one face only every other round (a subset batch without it),
+  // then the rest of its frames. Each gets the rows track_video gives it alone.
+  const std::string two = two_faces(), one = one_face();
+  ct::VideoOptions faces;
+  faces.max_faces = 2;
+  faces.max_frames = 20;
+  const ct::VideoTrack two_alone = ct::track_video(two, ct::Start::init_file(path("two/init.json")), model(), cpu(), faces);
+  const ct::VideoTrack one_alone = ct::track_video(one, ct::Start::init_file(path("one/init.json")), model(), cpu(), 12);
+  auto frames_of = [](const std::string& video, int count) {
+    std::vector<cv::Mat> out;
+    cv::VideoCapture capture(video);
+    for (cv::Mat f; static_cast<int>(out.size()) < count && capture.read(f);) out.push_back(f.clone());
+    return out;
+  };
+  const std::vector<cv::Mat> a = frames_of(two, 20), b = frames_of(one, 12);
+  ASSERT_EQ(a.size(), 20u);
+  ASSERT_EQ(b.size(), 12u);
+
+  ct::SourceTracker sources(model(), cpu());
+  std::vector<ct::FrameResult> rows_a, rows_b;
+  auto keep = [](std::vector<ct::FrameResult>& into, const ct::SourceRows& rows) {
+    into.insert(into.end(), rows.faces.begin(), rows.faces.end());
+  };
+  keep(rows_a, sources.add_source(ct::Start::init_file(path("two/init.json")), a[0], faces));
+  keep(rows_b, sources.add_source(ct::Start::init_file(path("one/init.json")), b[0]));
+  EXPECT_EQ(sources.source_count(), 2);
+  std::size_t next_b = 1;
+  for (std::size_t f = 1; f < a.size(); ++f) {
+    std::vector<ct::SourceFrame> batch{{0, a[f], {}, static_cast<double>(f) / 25.0}};
+    if (f % 2 == 0 && next_b < b.size()) batch.push_back({1, b[next_b++], {}, 0});
+    const std::vector<ct::SourceRows> rows = sources.track(batch);
+    ASSERT_EQ(rows.size(), batch.size());
+    EXPECT_EQ(rows[0].frame, static_cast<int>(f));
+    keep(rows_a, rows[0]);
+    if (rows.size() > 1) keep(rows_b, rows[1]);
+  }
+  for (; next_b < b.size(); ++next_b) {
+    const ct::SourceFrame frame{1, b[next_b], {}, 0};
+    keep(rows_b, sources.track(std::span<const ct::SourceFrame>(&frame, 1)).front());
+  }
+  auto expect_same = [](const std::vector<ct::FrameResult>& got, const std::vector<ct::FrameResult>& want) {
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].frame, want[k].frame) << k;
+      EXPECT_EQ(got[k].face_id, want[k].face_id) << k;
+      EXPECT_EQ(got[k].success, want[k].success) << k;
+      EXPECT_EQ(got[k].pose, want[k].pose) << "row " << k;
+      EXPECT_EQ(got[k].animation, want[k].animation) << "row " << k;
+    }
+  };
+  expect_same(rows_a, two_alone.frames);
+  expect_same(rows_b, one_alone.frames);
+  EXPECT_EQ(sources.face_count(0), 2);
+  // Misuse is a clear error.
+  const ct::SourceFrame twice[] = {{1, b[0], {}, 0}, {1, b[0], {}, 0}};
+  try {
+    sources.track(twice);
+    ADD_FAILURE() << "a source listed twice was taken";
+  } catch (const ct::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("listed twice"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(VideoFaces, BadVideoOptionsNameTheField) {
