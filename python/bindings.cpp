@@ -412,7 +412,8 @@ PYBIND11_MODULE(_core, m) {
                     "the video ended short of the frame count its header announces (truncated or damaged)")
       .def_readonly("end_message", &VideoCsv::end_message)
       .def("__repr__", [](const VideoCsv& c) {
-        return "<cca_tracker.VideoCsv of " + std::to_string(c.frames) + " rows on " + c.backend + ">";
+        return "<cca_tracker.VideoCsv of " + std::to_string(c.frames) + " frames, " + std::to_string(c.rows) +
+               " rows on " + c.backend + ">";
       });
 
   // Defaults: cca-track's (and the library's VideoOptions).

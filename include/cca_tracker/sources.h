@@ -67,8 +67,8 @@ class CCA_TRACKER_API SourceTracker {
   // `first_frames` (at most faces.init_frames of them; pass frames 1.. to
   // track() afterwards as well); other starts use frame 0 alone (an INIT.json
   // file may hold several faces). faces.max_frames is not used here. Throws
-  // Error when no face is found or the start cannot be resolved; nothing is
-  // added then.
+  // Error when no face is found or the start cannot be resolved (before
+  // anything is added).
   SourceRows add_source(const Start& start, std::span<const cv::Mat> first_frames, const VideoOptions& faces = {});
   SourceRows add_source(const Start& start, const cv::Mat& first_frame, const VideoOptions& faces = {});
   SourceRows add_source(const Start& start, const GreyImage& first_frame, const VideoOptions& faces = {});

@@ -86,6 +86,8 @@ def parse_args(argv):
         p.error(f"--max-faces {args.max_faces}: at most 64, as cca-track")
     if args.init_frames > 1000:
         p.error(f"--init-frames {args.init_frames}: at most 1000, as cca-track")
+    if not 0 <= args.alpha <= 1:
+        p.error(f"--alpha {args.alpha}: must be in [0, 1]")
     if len(args.init) not in (1, len(args.videos)):
         p.error(f"give one --init for every video ({len(args.videos)}) or one for all, not {len(args.init)}")
     return args
