@@ -31,7 +31,7 @@ class VideoFaces : public face::testing::ToolTest {
   }
   std::string two_faces() const {
     if (!std::filesystem::exists(path("two")))
-      synth("two", "--faces 2 --scenario cross --frames 100 --width 400 --height 300 --face-px 100 --seed 3");
+      synth("two", "--faces 2 --scenario cross --frames 100 --width 320 --height 240 --face-px 80 --seed 8");
     return path("two/video.mp4");
   }
   std::string one_face() const {
