@@ -17,8 +17,9 @@ Suites:
             rendered with other focal lengths.
 Figures per configuration: mean / p95 / max vertex error over the face width,
 frames beyond 10% (outside the occluded ones), head rotation error (mean angle
-of R_track·R_truthᵀ), animation-unit RMSE (all 9 units, all frames) and frames
-the tracker marked success = 0.
+of R_track·R_truthᵀ), animation-unit RMSE (all 9 units, all frames), frames
+the tracker marked success = 0 (all, occluded, not occluded) and the most frames
+after an occluder left before a frame was trusted and within 5% again.
 """
 import argparse, csv, math, os, subprocess, sys
 
@@ -35,7 +36,7 @@ LIGHT_SEQUENCES = [
     ("gain + side light + noise 4 + occluder", LIGHT_HARD),
 ]
 PHOTOMETRIC = [
-    ("plain", []),
+    ("plain", ["--photometric-train", "0"]),
     ("train gain", ["--photometric-train", "200", "--photometric-augment", "gain"]),
     ("train gradient", ["--photometric-train", "200", "--photometric-augment", "gradient"]),
     ("train gradient + stats gradient", ["--photometric-train", "200", "--photometric-stats", "gradient"]),
@@ -89,14 +90,27 @@ def score(track_csv, truth_csv):
     track = {int(r["frame"]): r for r in read_csv(track_csv)}
     truth = read_csv(truth_csv)
     errors, rot, au_sq, au_n, beyond, failures = [], [], 0.0, 0, 0, 0
+    occluded, occluded_lost, false_alarms, retrack, last_occluded = 0, 0, 0, 0, None
     for t in truth:
         r = track.get(int(t["frame"]))
         if r is None:
             continue
         e = vertex_error(r, t)
         errors.append(e)
-        beyond += e > 0.10 and t.get("occluded", "0") == "0"
+        hidden = t.get("occluded", "0") == "1"
+        beyond += e > 0.10 and not hidden
         failures += r["success"] == "0"
+        occluded += hidden
+        occluded_lost += hidden and r["success"] == "0"
+        false_alarms += not hidden and r["success"] == "0"
+        if hidden:
+            last_occluded = int(t["frame"])
+        elif last_occluded is not None:
+            # Frames after the occluder left until one is trusted and within 5% again.
+            if r["success"] == "1" and e <= 0.05:
+                last_occluded = None
+            else:
+                retrack = max(retrack, int(t["frame"]) - last_occluded)
         rot.append(rotation_error_deg(r, t))
         for u in UNITS:
             au_sq += (float(r[u]) - float(t[u])) ** 2
@@ -104,7 +118,8 @@ def score(track_csv, truth_csv):
     s = sorted(errors)
     f0 = track[0], truth[0]
     return {"mean": sum(errors) / len(errors), "p95": s[min(len(s) - 1, int(0.95 * len(s)))], "max": s[-1],
-            "beyond": beyond, "rot": sum(rot) / len(rot), "au_rmse": math.sqrt(au_sq / au_n), "failures": failures,
+            "beyond": beyond, "occluded": occluded, "occluded_lost": occluded_lost, "false_alarms": false_alarms,
+            "retrack": retrack, "rot": sum(rot) / len(rot), "au_rmse": math.sqrt(au_sq / au_n), "failures": failures,
             "f0_error": vertex_error(*f0), "f0_rot": rotation_error_deg(*f0),
             "f0_pitch": float(f0[0]["pose_Rx"]) - float(f0[1]["pose_Rx"]),
             "f0_tz": float(f0[0]["pose_Tz"]) / float(f0[1]["pose_Tz"]) - 1, "curve": errors}
@@ -115,7 +130,9 @@ def average(ms):
                                                           "f0_pitch", "f0_tz")}
     out["max"] = max(m["max"] for m in ms)
     out["beyond"] = sum(m["beyond"] for m in ms)
-    out["failures"] = sum(m["failures"] for m in ms)
+    for k in ("failures", "occluded", "occluded_lost", "false_alarms"):
+        out[k] = sum(m[k] for m in ms)
+    out["retrack"] = max(m["retrack"] for m in ms)
     return out
 
 
@@ -157,7 +174,9 @@ def table(rows, first, columns):
 
 TRACK_COLUMNS = [("mean", ("mean", "{:.4f}")), ("p95", ("p95", "{:.4f}")), ("max", ("max", "{:.4f}")),
                  ("frames > 10% (not occluded)", ("beyond", "{:d}")), ("rotation error (deg)", ("rot", "{:.2f}")),
-                 ("AU RMSE", ("au_rmse", "{:.3f}")), ("success = 0", ("failures", "{:d}"))]
+                 ("AU RMSE", ("au_rmse", "{:.3f}")), ("success = 0", ("failures", "{:d}")),
+                 ("occluded: success = 0", ("occluded_lost", "{:d}")), ("occluded", ("occluded", "{:d}")),
+                 ("success = 0 not occluded", ("false_alarms", "{:d}")), ("frames to re-track", ("retrack", "{:d}"))]
 
 
 def suite_light(r, a):
@@ -170,7 +189,9 @@ def suite_light(r, a):
                 continue
             ms = []
             for seed in a.seeds:
-                seq = r.sequence(slug(seq_name), seed, seq_flags + (YAW35 if a.yaw35 else []))
+                motion = YAW35 if a.yaw35 else SMALL if a.small else []
+                seq = r.sequence(slug(seq_name) + ("-yaw35" if a.yaw35 else "-small" if a.small else ""), seed,
+                                 seq_flags + motion)
                 ms.append(r.tracked(seq, slug(conf), os.path.join(seq, "init.json"), flags))
             rows.append((f"{seq_name} · {conf}", average(ms)))
             print(rows[-1][0], f"{rows[-1][1]['mean']:.4f}", file=sys.stderr)
@@ -264,6 +285,7 @@ def main():
     ap.add_argument("--configs", nargs="*", help="light suite: only these configurations (names as in the table)")
     ap.add_argument("--starts", nargs="*", help="auto suite: only these starts (names as in the table)")
     ap.add_argument("--yaw35", action="store_true", help="light suite: ±35° yaw instead of cca-synth's ±20°")
+    ap.add_argument("--small", action="store_true", help="light suite: small motion (±10° yaw) instead of ±20°")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)

@@ -5,7 +5,9 @@
 #ifndef CCA_SHADERS_BLOCK_SUM_GLSL
 #define CCA_SHADERS_BLOCK_SUM_GLSL
 
-#define MAX_OUT_VEC4 4  // 16 parameters: more than the 15 of the state
+#ifndef MAX_OUT_VEC4
+#define MAX_OUT_VEC4 4  // 16 parameters: more than the 15 of the state (stats.comp defines its own)
+#endif
 #define REDUCE_WAYS 8u
 
 layout(set = 0, binding = FACE_BINDING_BIAS) uniform samplerBuffer bias;

@@ -119,9 +119,20 @@
 // FaceBatchEntry::flags.
 #define FACE_BATCH_COMMIT 1u  // the candidate references become the references (commit.comp)
 
-// A pixel's column, row and patch in one 32-bit word.
+// A pixel's column, row, loss-test region (sfi/sfi_regions.h) and patch in one 32-bit word.
 #define FACE_PIXEL_COL_BITS 8u
 #define FACE_PIXEL_ROW_BITS 8u
+#define FACE_PIXEL_REGION_BITS 3u
+#define FACE_PIXEL_PATCH_SHIFT (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS + FACE_PIXEL_REGION_BITS)
+
+// The statistics record (stats.comp), FACE_STATS_VEC4 vec4 per slot: vec4 0
+// is (valid, Σ(x−x_ref)², Σx_ref, Σx_ref²) over the valid pixels; then, for
+// each of the FACE_STATS_REGIONS regions r and each of its sums s (valid,
+// Σe, Σe², Σx_ref, Σx_ref², Σe·x_ref with e = x − x_ref: RegionSums' order),
+// float 4 + 8·s + r: regions 0–3 in one vec4, 4–7 in the next.
+#define FACE_STATS_REGIONS 8u
+#define FACE_STATS_REGION_SUMS 6u
+#define FACE_STATS_VEC4 (1u + FACE_STATS_REGION_SUMS * FACE_STATS_REGIONS / 4u)
 
 #ifdef __cplusplus
 #include <bit>
@@ -134,9 +145,10 @@ namespace face::shaders {
 constexpr std::uint32_t model_texels(std::uint32_t params) { return (params + 1u + 3u) / 4u; }
 static_assert(model_texels(3) == 1 && model_texels(4) == 2 && model_texels(6) == 2 && model_texels(15) == 4);
 
-// The word of FACE_BINDING_PIXELS: col | row << 8 | patch << 16.
-constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t patch) {
-  return col | row << FACE_PIXEL_COL_BITS | patch << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS);
+// The word of FACE_BINDING_PIXELS: col | row << 8 | region << 16 | patch << 19.
+constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t region, std::uint32_t patch) {
+  return col | row << FACE_PIXEL_COL_BITS | region << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS) |
+         patch << FACE_PIXEL_PATCH_SHIFT;
 }
 
 // Per-dispatch values.
@@ -167,9 +179,9 @@ static_assert(sizeof(FaceBatchEntry) == 80 && offsetof(FaceBatchEntry, flags) ==
 // What a batch leaves for the host per slot.
 struct FaceBatchResult {
   float state[16];  // b after the last iteration
-  float stats[4];   // SFI_1: valid, Σ(x−x_ref)², Σx_ref, Σx_ref² (at the start where b is not finite)
+  float stats[4 * FACE_STATS_VEC4];  // SFI_1's statistics record (at the start where b is not finite)
 };
-static_assert(sizeof(FaceBatchResult) == 80 && offsetof(FaceBatchResult, stats) == 64);
+static_assert(sizeof(FaceBatchResult) == 64 + 16 * FACE_STATS_VEC4 && offsetof(FaceBatchResult, stats) == 64);
 
 // One call slot: where its stream's frame is and which stream it is.
 //   frame_base: where the frame starts in FACE_BINDING_FRAMES: its first
@@ -187,8 +199,8 @@ static_assert(sizeof(FaceSlot) == 16);
 static_assert(offsetof(FaceSlot, frame_base) == 0 && offsetof(FaceSlot, size) == 4 &&
               offsetof(FaceSlot, pair_shift) == 8 && offsetof(FaceSlot, stream) == 12);
 
-// The statistics record: (valid, Σ(x−x_ref)², Σx_ref, Σx_ref²).
-inline constexpr int kStatsFloats = 4;
+// The statistics record (FACE_STATS_VEC4).
+inline constexpr int kStatsFloats = 4 * FACE_STATS_VEC4;
 
 static_assert(std::bit_cast<std::uint32_t>(1.0f / 255.0f) == FACE_GREY_SCALE_BITS);
 
@@ -212,7 +224,7 @@ struct FaceBatchEntry {
 };
 struct FaceBatchResult {
   float state[16];
-  vec4 stats;
+  vec4 stats[FACE_STATS_VEC4];
 };
 
 layout(local_size_x_id = FACE_SPEC_WORKGROUP_SIZE) in;

@@ -59,7 +59,7 @@ float sample_pixel(Slot s, uint slot, uint pixel, out bool valid) {
   const uint word = texelFetch(pixel_words, int(pixel)).r;
   const float col = float(word & ((1u << FACE_PIXEL_COL_BITS) - 1u));
   const float row = float((word >> FACE_PIXEL_COL_BITS) & ((1u << FACE_PIXEL_ROW_BITS) - 1u));
-  const uint patch_index = word >> (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS);
+  const uint patch_index = word >> FACE_PIXEL_PATCH_SHIFT;
   const int t = int(2u * (slot * MAPS_STRIDE + MAPS_OFFSET + patch_index));
   const vec4 a0 = texelFetch(patch_maps, t);
   const vec4 a1 = texelFetch(patch_maps, t + 1);
@@ -79,6 +79,12 @@ float sample_pixel(Slot s, uint slot, uint pixel, out bool valid) {
   precise float bottom = p.z + fu * (p.w - p.z);
   precise float value = (top + fv * (bottom - top)) * uintBitsToFloat(FACE_GREY_SCALE_BITS);
   return valid ? value : 0.0;
+}
+
+// The loss-test region of SFI pixel `pixel` (sfi/sfi_regions.h).
+uint pixel_region(uint pixel) {
+  const uint word = texelFetch(pixel_words, int(pixel)).r;
+  return (word >> (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS)) & ((1u << FACE_PIXEL_REGION_BITS) - 1u);
 }
 
 // The contiguous pixel range [begin, end) of workgroup `block` out of `blocks`.

@@ -20,6 +20,7 @@ add_library(facetrack STATIC
   io/video_file_source.cpp
   sfi/patch_maps.cpp
   sfi/sfi_layout.cpp
+  sfi/sfi_regions.cpp
   sfi/sfi_sampler.cpp
   sfi/warp.cpp
   sfi/warp_avx2.cpp

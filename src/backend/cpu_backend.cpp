@@ -20,6 +20,7 @@ void check_batch(std::size_t streams, std::size_t maps, std::size_t outputs, con
 CpuBackend::CpuBackend(std::shared_ptr<const SfiLayouts> layouts, const CpuBackendOptions& options)
     : layouts_(std::move(layouts)), simd_(options.resolved_simd()), pool_(options.resolved_threads()) {
   if (!layouts_) throw std::invalid_argument("the CPU backend needs the SFI layouts");
+  for (int k = 0; k < kSfiKindCount; ++k) regions_[k] = sfi_regions(layouts_->layout[k]);
   scratch_.resize(static_cast<std::size_t>(pool_.workers()));
 }
 
@@ -95,6 +96,7 @@ int CpuBackend::sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scra
   const SfiLayout& layout = (*layouts_)[sfi];
   scratch.sample.resize(layout.pixel_count());
   scratch.valid.resize(layout.pixel_count());
+  if (simd_) return warp_sfi_avx2(layout, maps, grey_view(s.frame), scratch.sample, scratch.valid);
   return warp_sfi(layout, maps, grey_view(s.frame), scratch.sample, scratch.valid);
 }
 
@@ -121,19 +123,11 @@ void CpuBackend::solve_one(const Stream& s, int stage_index, const PatchMaps& ma
 ResidualStats CpuBackend::stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const {
   check_uses(s, sfi);
   const auto& reference = s.face.reference[static_cast<int>(sfi)];
-  if (simd_) {
-    const ResidualSums sums = warp_residual_sums_avx2((*layouts_)[sfi], maps, grey_view(s.frame), reference);
-    return {sums.valid, sums.residual_sq, sums.reference_sum, sums.reference_sq};
-  }
+  const std::vector<std::uint8_t>& regions = regions_[static_cast<int>(sfi)];
+  sample(s, sfi, maps, scratch);
   ResidualStats out;
-  out.valid = sample(s, sfi, maps, scratch);
-  for (size_t k = 0; k < reference.size(); ++k) {
-    if (!scratch.valid[k]) continue;
-    const double e = scratch.sample[k] - reference[k];
-    out.residual_sq += e * e;
-    out.reference_sum += reference[k];
-    out.reference_sq += double(reference[k]) * reference[k];
-  }
+  for (size_t k = 0; k < reference.size(); ++k)
+    if (scratch.valid[k]) out.add(regions[k], scratch.sample[k] - reference[k], reference[k]);
   return out;
 }
 

@@ -70,7 +70,7 @@ class CpuBackend final : public TrackingBackend {
   const Stream& stream(int index) const;
   // Throws when the stream's variant has no `sfi`.
   void check_uses(const Stream& s, SfiKind sfi) const;
-  // Samples `sfi` of stream s at `maps` into scratch.sample / scratch.valid (scalar path).
+  // Samples `sfi` of stream s at `maps` into scratch.sample / scratch.valid.
   int sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
   void solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
                  Eigen::VectorXf& delta) const;
@@ -86,6 +86,7 @@ class CpuBackend final : public TrackingBackend {
   void for_each_item(std::size_t count, const Body& body);
 
   std::shared_ptr<const SfiLayouts> layouts_;
+  std::array<std::vector<std::uint8_t>, kSfiKindCount> regions_;  // sfi_regions of each layout
   bool simd_;
   std::vector<Stream> streams_;
   std::vector<Scratch> scratch_;

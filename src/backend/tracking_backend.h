@@ -17,6 +17,7 @@
 // Implementations: the CPU reference (backend/cpu_backend.h) and Vulkan
 // compute shaders (backend/vulkan/), which tests compare with each other.
 
+#include "backend/residual_stats.h"
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "sfi/patch_maps.h"
@@ -29,13 +30,6 @@
 #include <string>
 
 namespace face {
-
-struct ResidualStats {
-  int valid = 0;             // pixels that could be sampled
-  double residual_sq = 0;    // Σ (x − x_ref)² over them
-  double reference_sum = 0;  // Σ x_ref and Σ x_ref² over them (for its variance)
-  double reference_sq = 0;
-};
 
 // One stream's part of a whole-frame batch.
 struct FrameRequest {

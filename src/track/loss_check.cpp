@@ -1,8 +1,40 @@
 #include "track/loss_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace face {
+
+float region_correlation(const RegionSums& r, const RegionLossOptions& options) {
+  if (r.valid < options.min_pixels) return NAN;
+  // With e = x − x_ref: var x = var x_ref + 2 cov(e, x_ref) + var e, cov(x, x_ref) = var x_ref + cov(e, x_ref).
+  const double n = r.valid;
+  const double mean_ref = r.reference / n, mean_e = r.residual / n;
+  const double var_ref = r.reference_sq / n - mean_ref * mean_ref;
+  if (!(var_ref >= static_cast<double>(options.min_contrast) * options.min_contrast) || var_ref <= 0) return NAN;
+  const double var_e = std::max(r.residual_sq / n - mean_e * mean_e, 0.0);
+  const double cov_e_ref = r.residual_reference / n - mean_e * mean_ref;
+  const double var_x = var_ref + 2 * cov_e_ref + var_e;
+  // x flat over the region (a uniform occluder): no correlation.
+  if (!(var_x > 1e-12)) return 0.0f;
+  return static_cast<float>(std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0));
+}
+
+void match_regions(const ResidualStats& stats, const RegionLossOptions& options, TrackedFrame& frame) {
+  frame.judged_regions = frame.mismatched_regions = 0;
+  frame.worst_region_correlation = 1;
+  if (!options.enabled) return;
+  const bool side_panels = std::abs(frame.state[kRy]) <= options.side_panel_max_yaw_deg;
+  for (int k = 0; k < kSfiRegions; ++k) {
+    const int column = k % kSfiRegionColumns;
+    if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
+    const float c = region_correlation(stats.regions[k], options);
+    if (std::isnan(c)) continue;
+    ++frame.judged_regions;
+    frame.mismatched_regions += c < options.min_correlation;
+    frame.worst_region_correlation = std::min(frame.worst_region_correlation, c);
+  }
+}
 
 LossReason assess_frame(const TrackedFrame& frame, const TrackerOptions& options, const Camera& camera,
                         cv::Size frame_size, float rest_depth) {
@@ -22,6 +54,7 @@ LossReason assess_frame(const TrackedFrame& frame, const TrackerOptions& options
     return LossReason::kOutOfFrame;
   if (frame.valid_fraction < options.min_valid_fraction) return LossReason::kOutOfFrame;
   if (!(frame.normalized_residual <= options.lost_residual)) return LossReason::kResidual;
+  if (frame.mismatched_regions > 0) return LossReason::kResidual;
   return LossReason::kNone;
 }
 

@@ -4,9 +4,12 @@
 // face leaving the frame, a cut) so that it stops teaching x_ref the
 // background and can look for the face again. Evidence, cheapest first: a
 // non-finite state, a pose no head takes, the face's centre outside the
-// frame, too few SFI_1 pixels inside it, and the normalized SFI_1 residual
-// (docs/TRACKING.md says how its threshold was chosen).
+// frame, too few SFI_1 pixels inside it, the normalized SFI_1 residual, and
+// SFI_1's regions one by one: a partly hidden face leaves the global residual
+// within what light also does, but spoils the regions it covers
+// (docs/TRACKING.md says how the thresholds were chosen).
 
+#include "backend/residual_stats.h"
 #include "geometry/camera.h"
 #include "track/tracked_frame.h"
 #include "train/tracker_options.h"
@@ -14,6 +17,16 @@
 #include <opencv2/core.hpp>
 
 namespace face {
+
+// The correlation of x with x_ref over a region's valid pixels (1: x is x_ref
+// under some gain > 0 and offset), or NaN where the region is not judged:
+// fewer than options.min_pixels pixels, or x_ref's std below options.min_contrast.
+float region_correlation(const RegionSums& sums, const RegionLossOptions& options);
+
+// judged_regions, mismatched_regions and worst_region_correlation of `frame`
+// (its state already set: the yaw decides whether the side panels are judged)
+// from SFI_1's statistics.
+void match_regions(const ResidualStats& stats, const RegionLossOptions& options, TrackedFrame& frame);
 
 // rest_depth: tz of the state the stream was trained at, the scale the
 // depth limits are relative to.

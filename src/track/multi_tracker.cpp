@@ -183,8 +183,8 @@ std::vector<bool> MultiTracker::choose_starts(std::span<const StreamFrame> frame
     Stream& st = streams_[static_cast<std::size_t>(s)];
     if (st.lost_run == 0) continue;
     // Where the last frames left the state is not to be trusted: an occluder
-    // or a cut drags it anywhere.
-    st.state = st.last_good;
+    // or a cut drags it anywhere. After hold_frames, follow it anyway.
+    if (st.lost_run <= options_.recovery.hold_frames) st.state = st.last_good;
     if (relocator_ && (st.lost_run - 1) % options_.recovery.relocate_every == 0) {
       if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
         st.state = clamp_animation(*found);
@@ -265,11 +265,17 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     const SfiMatch m = match_of(results[i].stats, pixels);
     t.valid_fraction = m.valid_fraction;
     t.normalized_residual = m.normalized_residual;
+    match_regions(results[i].stats, options_.regions, t);
     judge(s, t, relocated_[i]);
-    // Eq. 11 only from frames we trust: a lost frame would teach x_ref the background.
-    st.trusted = t.success;
-    // Found in place and still unlike the reference: maybe the face has changed.
-    if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
+    // Eq. 11 only from frames we trust, and whose every region still matches
+    // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
+    st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
+    // Found in place and still unlike the reference as a whole, every region
+    // alike (a cut, new light): maybe the face has changed. Not when only
+    // some regions mismatch: that is an occluder.
+    const bool uniform = t.mismatched_regions == 0 || t.mismatched_regions == t.judged_regions;
+    if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual &&
+        uniform)
       suspects.push_back(static_cast<int>(i));
     else
       st.mismatched_run = 0;
@@ -305,6 +311,11 @@ void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
   Stream& st = streams_[s];
   t.relocated = relocated;
   t.loss = assess_frame(t, options_, st.camera, st.frame_size, st.rest_depth);
+  // A relocated face that matches region by region but not as a whole (a
+  // different face or light correlates with the reference but differs from
+  // it) is not trusted yet: it may need retraining (collect()).
+  if (relocated && t.loss == LossReason::kNone && t.normalized_residual > options_.recovery.retrain_residual)
+    t.loss = LossReason::kResidual;
   t.success = t.loss == LossReason::kNone;
   t.confidence = std::clamp(1.0f - t.normalized_residual / std::sqrt(2.0f), 0.0f, 1.0f);
   if (t.success) {

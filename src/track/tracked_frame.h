@@ -31,6 +31,12 @@ struct TrackedFrame {
   float confidence = 1.0f;        // 1 − normalized residual / √2, clamped to [0, 1]; halved when lost
   float normalized_residual = 0;  // SFI_1: rms(x − x_ref) / std(x_ref), valid pixels
   float valid_fraction = 1;       // SFI_1 pixels that could be sampled
+  // SFI_1's regions (sfi/sfi_regions.h) with enough pixels and contrast to be
+  // judged, those whose correlation with x_ref fell below the threshold
+  // (an occluder, a lost face), and the lowest correlation of the judged ones.
+  int judged_regions = 0;
+  int mismatched_regions = 0;
+  float worst_region_correlation = 1;
   bool relocated = false;         // this frame started from a re-detected face
   bool retrained = false;         // G and x_ref were learned again on this frame
 };

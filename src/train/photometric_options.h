@@ -27,8 +27,10 @@ struct PhotometricOptions {
   // Training rows that are brightness changes of the first frame's SFI with a
   // zero target (L(x_ref) − x_ref for random L of `augment_basis`), per stage:
   // G learns to ignore them, as invariance training makes it ignore the other
-  // parameter groups. Needs no change in the tracking kernels. 0: none.
-  int augment_states = 0;
+  // parameter groups. Needs no change in the tracking kernels. 0: none. On by
+  // default: it makes every lighting change but a cast shadow track within
+  // 1%, and constant light as well as without (docs/TRACKING.md).
+  int augment_states = 200;
   PhotometricBasis augment_basis = PhotometricBasis::kGradient;
   float augment_gain = 0.3f;      // largest relative gain change (±30%)
   float augment_offset = 0.1f;    // largest offset, grey levels in [0, 1] SFI units

@@ -18,11 +18,19 @@ void TrackerOptions::Check() const {
   if (!(perturbation.translation_face_widths > 0.0f && perturbation.translation_face_widths <= 0.5f))
     fail("translation range must be in (0, 0.5] face widths");
   if (!(lost_residual > 0.0f)) fail("lost_residual must be positive");
+  if (!(regions.min_correlation > -1.0f && regions.min_correlation < 1.0f))
+    fail("regions.min_correlation must be in (-1, 1)");
+  if (!(regions.min_update_correlation >= regions.min_correlation && regions.min_update_correlation <= 1.0f))
+    fail("regions.min_update_correlation must be in [min_correlation, 1]");
+  if (!(regions.min_contrast >= 0.0f)) fail("regions.min_contrast must not be negative");
+  if (!(regions.side_panel_max_yaw_deg >= 0.0f)) fail("regions.side_panel_max_yaw_deg must not be negative");
+  if (regions.min_pixels < 2) fail("regions.min_pixels must be at least 2");
   if (!(min_valid_fraction >= 0.0f && min_valid_fraction <= 1.0f)) fail("min_valid_fraction must be in [0, 1]");
   if (!(loss.max_rotation_deg > 0.0f)) fail("loss.max_rotation_deg must be positive");
   if (!(loss.min_depth_ratio > 0.0f && loss.min_depth_ratio < 1.0f && loss.max_depth_ratio > 1.0f))
     fail("loss depth ratios must satisfy 0 < min < 1 < max");
   if (recovery.relocate_every < 1) fail("recovery.relocate_every must be at least 1");
+  if (recovery.hold_frames < 1) fail("recovery.hold_frames must be at least 1");
   if (recovery.retrain_after < 1) fail("recovery.retrain_after must be at least 1");
   if (!(recovery.retrain_residual > 0.0f)) fail("recovery.retrain_residual must be positive");
   if (train_invariance && invariance_states < 1 + 2 * static_cast<int>(std::size(kGridLevels)) * kPoseSize)

@@ -15,10 +15,37 @@ struct LossLimits {
   float max_depth_ratio = 2.5f;    // ... or 2.5× larger than when trained
 };
 
+// The loss test's regions (sfi/sfi_regions.h): a region matches when x there
+// is still x_ref seen under some gain and offset, i.e. when their correlation
+// is high; light keeps it (it changes gain and offset, smoothly across the
+// face), an occluder or a lost face breaks it. docs/TRACKING.md ("Losing the
+// face") has the figures the defaults come from.
+struct RegionLossOptions {
+  bool enabled = true;             // false: the regions are not judged (only the global residual)
+  // Below it a region mismatches: covered regions fell to −0.1–0.45, lit ones
+  // kept ≥ 0.45 (the darker side of a ±40% side light with σ = 4 noise).
+  float min_correlation = 0.4f;
+  // x_ref follows the frame (eq. 11) only where every judged region correlates
+  // at least this: an occluder creeping in must not be learned before it is
+  // large enough to mark the frame lost.
+  float min_update_correlation = 0.8f;
+  float min_contrast = 0.02f;      // x_ref std (grey levels / 255) below which noise decides a region's correlation: not judged
+  int min_pixels = 50;             // valid pixels below which a region is not judged
+  // Beyond this |yaw| SFI_1's side panels (its outer region columns, each half
+  // of the face seen from 45°) are not judged: the half turned away is seen
+  // nearly edge on there, and lit frames at 19–34° of yaw were marked lost.
+  float side_panel_max_yaw_deg = 15.0f;
+};
+
 // What the tracker does after it loses the face, when it has a way to find it
 // again (MultiTracker::set_relocator).
 struct RecoveryOptions {
   int relocate_every = 1;  // lost frames between detection attempts (detection costs ~30 ms)
+  // Lost frames in a row that restart from the last trusted state; later ones
+  // go on from where the previous frame ended, untrusted, so that a face that
+  // moved while it was hidden is followed back (from a stale state the few
+  // iterations of one frame may not reach it).
+  int hold_frames = 10;
   // Retrain G and x_ref at the re-detected face when the frame still does not
   // match the reference after this many relocated frames in a row, with the
   // normalized residual above `retrain_residual` (the face's appearance has
@@ -40,7 +67,8 @@ struct TrackerOptions {
   bool train_invariance = true;
   int invariance_states = 120;  // states per other group (training time grows with their square)
   // Brightness changes: zero-target training rows and/or a basis projected
-  // out of every residual (train/photometric_options.h). Default: neither.
+  // out of every residual (train/photometric_options.h). Default: the rows
+  // (gradient changes), no projection.
   PhotometricOptions photometric;
   // How G is regularized: A1 has far more columns than rows, so the plain fit
   // interpolates the training set; damping its small singular directions is
@@ -48,7 +76,12 @@ struct TrackerOptions {
   cca::RegressionOptions regression = default_regression();
   // success = 0 when the normalized SFI_1 residual (rms residual over the
   // reference's standard deviation; ~√2 for an unrelated image) exceeds this.
-  float lost_residual = 0.9f;
+  // A change of light alone takes it past 1 (x_ref follows light slowly), so
+  // it is only the backstop of the region test (`regions`), which light does
+  // not fool: 0.9 before it, which marked lit frames lost.
+  float lost_residual = 1.3f;
+  // ... or when any region of SFI_1 no longer matches its reference.
+  RegionLossOptions regions;
   // ... or when fewer than this fraction of SFI_1 pixels can be sampled.
   float min_valid_fraction = 0.5f;
   LossLimits loss;

@@ -10,6 +10,7 @@
 #include "face_scene.h"
 #include "synthetic_face.h"
 #include "matchers.h"
+#include "region_stats_match.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -92,6 +93,7 @@ TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
   const auto batch = streams.requests(false);
   const std::vector<FrameResult> want = run(*cpu, batch, {0, 1.0f});
   const std::vector<FrameResult> got = run(*gpu, batch, {0, 1.0f});
+  int judged = 0;
   for (std::size_t s = 0; s < batch.size(); ++s) {
     EXPECT_EQ(got[s].state, batch[s].start) << "stream " << s << ": no iteration, no change";
     // Maps within ~1e-5 px of the host's: a pixel on the frame's edge may flip.
@@ -101,7 +103,9 @@ TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
         << "stream " << s;
     EXPECT_NEAR(got[s].stats.reference_sum, want[s].stats.reference_sum, 2e-3 * want[s].stats.reference_sum)
         << "stream " << s;
+    judged += testing::expect_regions_match(got[s].stats, want[s].stats, 2, 2e-3, 1e-3, "stream " + std::to_string(s));
   }
+  EXPECT_GE(2 * judged, kSfiRegions * static_cast<int>(batch.size())) << "most regions have a correlation to compare";
 }
 
 TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {

@@ -9,6 +9,7 @@
 #include "synthetic_face.h"
 #include "train/stages.h"
 #include "matchers.h"
+#include "region_stats_match.h"
 
 #include <algorithm>
 #include <cmath>
@@ -187,6 +188,7 @@ TEST_P(ShaderTest, ResidualStatisticsMatchTheCpu) {
     std::vector<ResidualStats> want(streams_.size()), got(streams_.size());
     cpu_.residual_stats(sfi, streams_, m, want);
     vulkan_->residual_stats(sfi, streams_, m, got);
+    int judged = 0;
     for (std::size_t s = 0; s < streams_.size(); ++s) {
       EXPECT_EQ(got[s].valid, want[s].valid) << repro("valid count", int(s));
       const auto rel = [](double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-12); };
@@ -194,9 +196,13 @@ TEST_P(ShaderTest, ResidualStatisticsMatchTheCpu) {
                                      rel(got[s].reference_sum, want[s].reference_sum),
                                      rel(got[s].reference_sq, want[s].reference_sq)});
       EXPECT_LE(worst, kStatsRel) << repro("statistics", int(s));
+      // Float sums over blocks on the device: the correlation, a ratio of their differences, within 1e-4.
+      judged += testing::expect_regions_match(got[s], want[s], 0, 1e-5, 1e-4, repro("region statistics", int(s)));
       std::printf("stats %s stream %zu: valid %d, max rel %.3g\n", (*layouts_)[sfi].name.c_str(), s, want[s].valid,
                   worst);
     }
+    EXPECT_GE(2 * judged, kSfiRegions * static_cast<int>(streams_.size()))
+        << (*layouts_)[sfi].name << ": most regions of most streams have a correlation to compare";
   }
 }
 

@@ -167,6 +167,7 @@ TEST(PhotometricTracking, ABrighterStillFaceIsNotReadAsMotion) {
   const BrighterFrame frame(1.25f);
   TrackerOptions plain;
   plain.variant = 1;
+  plain.photometric.augment_states = 0;
   const double without = motion_read(frame, plain, nullptr);
   TrackerOptions augmented = plain;
   augmented.photometric.augment_states = 150;
@@ -183,6 +184,43 @@ TEST(PhotometricTracking, ABrighterStillFaceIsNotReadAsMotion) {
   EXPECT_GT(without, 0.01) << "the plain residual reads light as motion (else this test shows nothing)";
   EXPECT_LT(trained, without / 3);
   EXPECT_LT(projected, 0.002);
+}
+
+// A light sweep (gain ±30%, a side light ±40% sweeping across the face,
+// both within 3 s) tracked with the default options: within 1.5% of the face
+// width on average and 4% on every frame, no frame marked lost.
+TEST(PhotometricTracking, DefaultOptionsTrackALightSweep) {
+  synth::SynthOptions o;
+  o.out_dir = "unused";
+  o.trajectory.frames = 60;
+  o.trajectory.seed = 23;
+  o.trajectory.max_yaw_deg = 15.0f;
+  o.degradation.noise_sigma = 2.0f;
+  o.degradation.lighting.gain_swing = 0.3f;
+  o.degradation.lighting.gain_swing_period_s = 2.0f;
+  o.degradation.lighting.side_light = 0.4f;
+  o.degradation.lighting.side_light_period_s = 3.0f;
+  synth::SyntheticSequence seq(testing::candide(), o);
+  const synth::Scene& scene = seq.scene();
+  const auto layouts = SfiLayouts::build(testing::candide());
+  cv::Mat grey;
+  cv::cvtColor(seq.frame(0).bgr, grey, cv::COLOR_BGR2GRAY);
+  Tracker tracker(scene.geometry(), scene.camera(), seq.state(0), grey, TrackerOptions{}, layouts);
+  double sum = 0, worst = 0;
+  int lost = 0;
+  for (int f = 1; f < seq.frame_count(); ++f) {
+    cv::cvtColor(seq.frame(f).bgr, grey, cv::COLOR_BGR2GRAY);
+    const TrackedFrame t = tracker.track(grey);
+    const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
+    sum += error;
+    worst = std::max(worst, error);
+    lost += !t.success;
+  }
+  const double mean = sum / (seq.frame_count() - 1);
+  std::printf("light sweep, default options: mean %.4f, worst %.4f face widths, %d lost\n", mean, worst, lost);
+  EXPECT_LT(mean, 0.015);
+  EXPECT_LT(worst, 0.04);
+  EXPECT_EQ(lost, 0);
 }
 
 TEST(PhotometricTracking, PrototypeBackendWithoutABasisIsTheScalarCpuBackend) {

@@ -28,6 +28,9 @@ struct PassRequest {
   float alpha = 1.0f;      // kUpdateReference only
 };
 
+// A slot's statistics record (face_interface.h, shaders::kStatsFloats floats) as ResidualStats.
+ResidualStats stats_record(const float* record);
+
 struct BackendState {
   BackendState(std::shared_ptr<const SfiLayouts> layouts, const VulkanBackendOptions& options);
   // Waits for the device first: after a failed wait, work may still be
@@ -40,7 +43,8 @@ struct BackendState {
   // real GPU's timeline later: the slots' frame records and patch maps into
   // mapped memory, one command buffer with the pass (and its reduction),
   // one submit, one bounded wait. Returns the mapped results: PARAM_VEC4
-  // vec4 per slot (kSolve), one vec4 per slot (kStats), one vec4 per slot
+  // vec4 per slot (kSolve), the statistics record per slot (kStats: read
+  // it with stats_record), one vec4 per slot
   // and pixel (kWarp), nothing (kUpdateReference).
   const float* run_pass(const PassRequest& request);
   // Workgroups per slot for a pass over an SFI of `pixels` pixels.

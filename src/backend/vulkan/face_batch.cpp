@@ -51,7 +51,7 @@ PipelineKey BackendState::batch_key(Kernel kernel, int stage, bool candidates) c
   const SfiDirectory& dir = geometry.directory();
   PipelineKey key{kernel, shape.pixels, shape.patches, shape.params};
   const bool deltas = kernel == Kernel::kSolve || kernel == Kernel::kStep;
-  key.out_vec4 = deltas ? shape.out_vec4 : 1u;
+  key.out_vec4 = deltas ? shape.out_vec4 : kernel == Kernel::kStats ? FACE_STATS_VEC4 : 1u;
   key.add_bias = kernel == Kernel::kSolve;
   key.single_block = blocks_for(shape.pixels) == 1;
   key.maps_stride = dir.maps_stride;
@@ -163,7 +163,7 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
 
   frames.flush(context);
   frames.release_outgrown();  // the previous batch is done with them (check_idle)
-  std::uint32_t most_blocks = 1, most_out = 1;
+  std::uint32_t most_blocks = 1, most_out = FACE_STATS_VEC4;
   for (const StageShape& shape : streams.stages()) {
     most_blocks = std::max(most_blocks, blocks_for(shape.pixels));
     most_out = std::max(most_out, shape.out_vec4);
@@ -208,7 +208,7 @@ std::span<const FrameResult> BackendState::collect_batch() {
   for (std::size_t i = 0; i < results_.size(); ++i) {
     FrameResult& r = results_[i];
     r.state = Eigen::Map<const State>(out[i].state);
-    r.stats = {static_cast<int>(std::lround(out[i].stats[0])), out[i].stats[1], out[i].stats[2], out[i].stats[3]};
+    r.stats = stats_record(out[i].stats);
   }
   return results_;
 }

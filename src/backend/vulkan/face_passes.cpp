@@ -4,12 +4,28 @@
 #include "face_interface.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace face::vulkan {
+
+ResidualStats stats_record(const float* record) {
+  static_assert(FACE_STATS_REGIONS == kSfiRegions && FACE_STATS_REGION_SUMS == kRegionSumCount,
+                "the statistics record must hold RegionSums of every region");
+  ResidualStats out;
+  out.valid = static_cast<int>(std::lround(record[0]));
+  out.residual_sq = record[1];
+  out.reference_sum = record[2];
+  out.reference_sq = record[3];
+  for (int r = 0; r < kSfiRegions; ++r) {
+    auto sum = [&](int s) { return static_cast<double>(record[4 + 8 * s + r]); };
+    out.regions[r] = {sum(0), sum(1), sum(2), sum(3), sum(4), sum(5)};
+  }
+  return out;
+}
 namespace {
 
 using shaders::Kernel;
@@ -53,7 +69,8 @@ const float* BackendState::run_pass(const PassRequest& r) {
   const auto slots = static_cast<std::uint32_t>(r.streams.size());
   if (slots == 0) return nullptr;
   const bool sums = r.kernel == Kernel::kSolve || r.kernel == Kernel::kStats;
-  const std::uint32_t out_vec4 = r.kernel == Kernel::kSolve ? shape.out_vec4 : 1u;
+  const std::uint32_t out_vec4 =
+      r.kernel == Kernel::kSolve ? shape.out_vec4 : r.kernel == Kernel::kStats ? FACE_STATS_VEC4 : 1u;
   const std::uint32_t blocks = blocks_for(shape.pixels);
   const bool single_block = blocks == 1;  // the pass writes the results itself: no reduce dispatch
   const VkDeviceSize table_bytes = VkDeviceSize(shape.patches) * kPatchMapFloats * sizeof(float);

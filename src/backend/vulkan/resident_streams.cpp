@@ -1,6 +1,7 @@
 #include "backend/vulkan/resident_streams.h"
 
 #include "face_interface.h"
+#include "sfi/sfi_regions.h"
 
 #include <stdexcept>
 #include <string>
@@ -22,10 +23,12 @@ std::vector<float> model_rows(const StageShape& shape, const Eigen::MatrixXf& g,
 
 // FACE_BINDING_PIXELS: one word per pixel.
 std::vector<std::uint32_t> pixel_words(const SfiLayout& layout) {
+  static_assert(kSfiRegions <= (1 << FACE_PIXEL_REGION_BITS), "a region index must fit its bits of the pixel word");
+  const std::vector<std::uint8_t> regions = sfi_regions(layout);
   std::vector<std::uint32_t> out(layout.pixel_count());
   for (int i = 0; i < layout.pixel_count(); ++i)
     out[i] = shaders::face_pixel(static_cast<std::uint32_t>(layout.col[i]), static_cast<std::uint32_t>(layout.row[i]),
-                                 static_cast<std::uint32_t>(layout.patch_of_pixel[i]));
+                                 regions[i], static_cast<std::uint32_t>(layout.patch_of_pixel[i]));
   return out;
 }
 
@@ -43,7 +46,7 @@ std::vector<float> padded_bias(const StageShape& shape, const cca::RegressionMod
 void check_layout_fits(const SfiLayout& layout) {
   constexpr std::uint32_t kSide = 1u << FACE_PIXEL_COL_BITS;
   if (layout.width > int(kSide) || layout.height > int(1u << FACE_PIXEL_ROW_BITS) ||
-      layout.patches.size() >= (1u << (32 - FACE_PIXEL_COL_BITS - FACE_PIXEL_ROW_BITS)))
+      layout.patches.size() >= (1u << (32 - FACE_PIXEL_PATCH_SHIFT)))
     throw std::invalid_argument(layout.name + " is too large for the Vulkan backend's pixel words (" +
                                 std::to_string(layout.width) + "×" + std::to_string(layout.height) + ", " +
                                 std::to_string(layout.patches.size()) + " patches)");

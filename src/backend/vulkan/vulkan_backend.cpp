@@ -41,9 +41,9 @@ std::uint32_t choose_workgroup_size(const VulkanBackendOptions& options, const v
   const std::uint32_t wanted =
       options.workgroup_size ? options.workgroup_size : (device.quirks().is_software_rasterizer ? 8u : 128u);
   const VkPhysicalDeviceLimits& limits = device.limits();
-  // block_sum.glsl keeps 4 vec4 per invocation in shared memory.
+  // block_sum.glsl keeps FACE_STATS_VEC4 vec4 (stats.comp's, the most) per invocation in shared memory.
   const std::uint32_t most = std::min({limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations,
-                                       limits.maxComputeSharedMemorySize / 64u});
+                                       limits.maxComputeSharedMemorySize / (16u * FACE_STATS_VEC4)});
   if (wanted > most)
     vkc::fail(vkc::ErrorKind::kUnsupported, "workgroup size " + std::to_string(wanted) + " exceeds the device's " +
                                                 std::to_string(most));
@@ -151,8 +151,7 @@ void VulkanBackend::residual_stats(SfiKind sfi, std::span<const int> streams, st
   if (stats.size() != streams.size()) throw std::invalid_argument("residual_stats: one record per stream");
   const float* out = state_->run_pass({Kernel::kStats, state_->streams.stage_of(sfi), streams, maps});
   for (std::size_t i = 0; i < streams.size(); ++i) {
-    const float* s = out + i * shaders::kStatsFloats;
-    stats[i] = {static_cast<int>(std::lround(s[0])), s[1], s[2], s[3]};
+    stats[i] = vulkan::stats_record(out + i * shaders::kStatsFloats);
   }
 }
 
