@@ -311,10 +311,13 @@ void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
   Stream& st = streams_[s];
   t.relocated = relocated;
   t.loss = assess_frame(t, options_, st.camera, st.frame_size, st.rest_depth);
-  // A relocated face that matches region by region but not as a whole (a
-  // different face or light correlates with the reference but differs from
-  // it) is not trusted yet: it may need retraining (collect()).
-  if (relocated && t.loss == LossReason::kNone && t.normalized_residual > options_.recovery.retrain_residual)
+  // After a loss of the whole face (a cut: every region mismatched), a
+  // relocated face that matches region by region but not as a whole (another
+  // face correlates with the reference but differs from it) is not trusted
+  // yet: it may need retraining (collect()). Not after an occluder: light
+  // alone keeps the whole residual above 1.
+  if (relocated && st.whole_face_lost && t.loss == LossReason::kNone &&
+      t.normalized_residual > options_.recovery.retrain_residual)
     t.loss = LossReason::kResidual;
   t.success = t.loss == LossReason::kNone;
   t.confidence = std::clamp(1.0f - t.normalized_residual / std::sqrt(2.0f), 0.0f, 1.0f);
@@ -323,6 +326,9 @@ void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
     st.lost_run = 0;
   } else {
     t.confidence *= 0.5f;
+    if (st.lost_run == 0)
+      st.whole_face_lost = (t.judged_regions > 0 && t.mismatched_regions == t.judged_regions) ||
+                           !(t.normalized_residual <= options_.lost_residual);
     ++st.lost_run;
   }
 }

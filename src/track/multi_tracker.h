@@ -127,6 +127,7 @@ class MultiTracker {
     float rest_depth;         // tz it was trained at
     State last_good;          // state of the last trusted frame
     int lost_run = 0;         // lost frames in a row
+    bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match
     int retrains = 0;
     bool trusted = false;     // the last frame was trusted: its reference update is kept

@@ -28,7 +28,7 @@ struct RegionLossOptions {
   // x_ref follows the frame (eq. 11) only where every judged region correlates
   // at least this: an occluder creeping in must not be learned before it is
   // large enough to mark the frame lost.
-  float min_update_correlation = 0.8f;
+  float min_update_correlation = 0.5f;
   float min_contrast = 0.02f;      // x_ref std (grey levels / 255) below which noise decides a region's correlation: not judged
   int min_pixels = 50;             // valid pixels below which a region is not judged
   // Beyond this |yaw| SFI_1's side panels (its outer region columns, each half
