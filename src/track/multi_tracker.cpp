@@ -270,12 +270,11 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
     st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
-    // Found in place and still unlike the reference as a whole, every region
-    // alike (a cut, new light): maybe the face has changed. Not when only
-    // some regions mismatch: that is an occluder.
-    const bool uniform = t.mismatched_regions == 0 || t.mismatched_regions == t.judged_regions;
-    if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual &&
-        uniform)
+    // Found in place and still unlike the reference as a whole (a cut, new
+    // light): maybe the face has changed. Not asked of the regions: another
+    // face in other light matched 2 of 4 of them (LossRecovery's cut);
+    // retrain_changed tells an occluder by the SFIs it leaves matching.
+    if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
       suspects.push_back(static_cast<int>(i));
     else
       st.mismatched_run = 0;

@@ -200,7 +200,8 @@ TEST(LossRecovery, OccluderIsFlaggedAndTrackingResumesAfterIt) { track_through_o
 TEST(LossRecovery, OccluderIsNotLearnedWhenTheDetectorFindsTheFaceBehindIt) { track_through_occluder(true); }
 
 // An occluder (0.8 face widths) while the light changes (gain
-// ±30%, a side light ±40%), with the default options: the frames it covers
+// ±30%, a side light ±40%), with the brightness rows (--photometric-train
+// 200; without them the light alone puts the track 5% off): the frames it covers
 // are marked lost, no other frame is, and the track is back within 5 frames
 // of it leaving. The light alone makes the global residual exceed what the
 // occluder does; the regions tell them apart.
@@ -216,7 +217,9 @@ TEST(LossRecovery, OccluderUnderChangingLightIsFlaggedAndNothingElse) {
   o.degradation.occlusion_size = 0.8f;
   synth::SyntheticSequence seq(testing::candide(), o);
   const synth::Scene& scene = seq.scene();
-  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
+  TrackerOptions options;
+  options.photometric.augment_states = 200;
+  MultiTracker tracker(options, std::make_unique<CpuBackend>(layouts()), layouts());
   tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), to_grey(seq.frame(0).bgr));
   int covered = 0, covered_lost = 0, false_alarms = 0, last_covered = -1, bad_after = 0;
   for (int f = 1; f < seq.frame_count(); ++f) {

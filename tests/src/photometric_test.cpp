@@ -187,9 +187,10 @@ TEST(PhotometricTracking, ABrighterStillFaceIsNotReadAsMotion) {
 }
 
 // A light sweep (gain ±30%, a side light ±40% sweeping across the face,
-// both within 3 s) tracked with the default options: within 1.5% of the face
-// width on average and 4% on every frame, no frame marked lost.
-TEST(PhotometricTracking, DefaultOptionsTrackALightSweep) {
+// both within 3 s) tracked with the brightness rows (--photometric-train 200):
+// within 1.5% of the face width on average and 4% on every frame, no frame
+// marked lost.
+TEST(PhotometricTracking, BrightnessRowsTrackALightSweep) {
   synth::SynthOptions o;
   o.out_dir = "unused";
   o.trajectory.frames = 60;
@@ -205,7 +206,9 @@ TEST(PhotometricTracking, DefaultOptionsTrackALightSweep) {
   const auto layouts = SfiLayouts::build(testing::candide());
   cv::Mat grey;
   cv::cvtColor(seq.frame(0).bgr, grey, cv::COLOR_BGR2GRAY);
-  Tracker tracker(scene.geometry(), scene.camera(), seq.state(0), grey, TrackerOptions{}, layouts);
+  TrackerOptions options;
+  options.photometric.augment_states = 200;
+  Tracker tracker(scene.geometry(), scene.camera(), seq.state(0), grey, options, layouts);
   double sum = 0, worst = 0;
   int lost = 0;
   for (int f = 1; f < seq.frame_count(); ++f) {
@@ -217,7 +220,7 @@ TEST(PhotometricTracking, DefaultOptionsTrackALightSweep) {
     lost += !t.success;
   }
   const double mean = sum / (seq.frame_count() - 1);
-  std::printf("light sweep, default options: mean %.4f, worst %.4f face widths, %d lost\n", mean, worst, lost);
+  std::printf("light sweep, brightness rows: mean %.4f, worst %.4f face widths, %d lost\n", mean, worst, lost);
   EXPECT_LT(mean, 0.015);
   EXPECT_LT(worst, 0.04);
   EXPECT_EQ(lost, 0);

@@ -73,7 +73,7 @@ TEST(TrainingSet, RowsAreTheGroupsStatesStartingAtTheTrainingFrame) {
   for (int stage = 0; stage < 3; ++stage) {
     const StageTrainingSet set = training_set(stage, options);
     SCOPED_TRACE(::testing::Message() << "stage " << stage);
-    // ... and the brightness rows (train/photometric.h), on by default.
+    // ... and the brightness rows (train/photometric.h; none by default).
     EXPECT_EQ(set.inputs.rows(), own_states[stage] + 2 * options.invariance_states + options.photometric.augment_states);
     EXPECT_EQ(set.outputs.rows(), set.inputs.rows());
     EXPECT_EQ(set.params, group_params(own[stage]));
