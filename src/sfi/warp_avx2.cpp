@@ -77,12 +77,6 @@ CCA_AVX2 inline float horizontal_sum(__m256 v) {
   return _mm_cvtss_f32(s);
 }
 
-CCA_AVX2 inline double horizontal_sum(__m256d v) {
-  __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
-  s = _mm_add_sd(s, _mm_unpackhi_pd(s, s));
-  return _mm_cvtsd_f64(s);
-}
-
 // Where a group's pixels land in the frame, and which of them belong to a
 // visible patch (u and v are 0 in the others).
 struct LaneCoordinates {
@@ -240,36 +234,6 @@ CCA_AVX2 int fused_kernel(const SfiLayout& layout, const PatchMaps& maps, const 
   return valid_count;
 }
 
-// The residual sums in double, four lanes per accumulator: x − x_ref is
-// rounded to float first, as the scalar backend rounds it.
-struct SumResiduals {
-  const float* x_ref;
-  __m256d residual_sq, reference_sum, reference_sq;
-  CCA_AVX2 void add(__m128 residual, __m128 reference) {
-    const __m256d e = _mm256_cvtps_pd(residual), r = _mm256_cvtps_pd(reference);
-    residual_sq = _mm256_fmadd_pd(e, e, residual_sq);
-    reference_sum = _mm256_add_pd(reference_sum, r);
-    reference_sq = _mm256_fmadd_pd(r, r, reference_sq);
-  }
-  CCA_AVX2 void operator()(const Group& g, __m256 x, __m256 valid) {
-    const __m256 reference = _mm256_and_ps(load(x_ref, g), valid);
-    const __m256 residual = _mm256_and_ps(_mm256_sub_ps(x, reference), valid);
-    add(_mm256_castps256_ps128(residual), _mm256_castps256_ps128(reference));
-    add(_mm256_extractf128_ps(residual, 1), _mm256_extractf128_ps(reference, 1));
-  }
-};
-
-CCA_AVX2 ResidualSums sums_kernel(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
-                                  const float* x_ref) {
-  SumResiduals visit{x_ref, _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
-  ResidualSums out;
-  out.valid = for_each_group(layout, maps, frame, visit);
-  out.residual_sq = horizontal_sum(visit.residual_sq);
-  out.reference_sum = horizontal_sum(visit.reference_sum);
-  out.reference_sq = horizontal_sum(visit.reference_sq);
-  return out;
-}
-
 // α·x_ref + (1 − α)·x with rounded products and sum, as the scalar backend
 // computes it, where valid; x_ref unchanged elsewhere.
 struct BlendReference {
@@ -321,18 +285,6 @@ int warp_sfi_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView
   return for_each_group(layout, maps, frame, visit);
 #else
   return 0;
-#endif
-}
-
-ResidualSums warp_residual_sums_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
-                                     std::span<const float> x_ref) {
-  check_avx2_frame(frame);
-  check_warp_maps(layout, maps);
-  check_warp_buffer(x_ref.size(), layout, "the reference SFI");
-#if CCA_HAS_AVX2_WARP
-  return sums_kernel(layout, maps, frame, x_ref.data());
-#else
-  return {};
 #endif
 }
 

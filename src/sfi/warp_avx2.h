@@ -41,16 +41,6 @@ int warp_residual_times_g_avx2(const SfiLayout& layout, const PatchMaps& maps, c
                                std::span<const float> x_ref, const Eigen::MatrixXf& G,
                                std::span<float> r_times_g);
 
-// Σ over the valid pixels of (x − x_ref)², x_ref and x_ref², in double, with
-// x = W(maps, frame): the residual statistics in one pass, x not stored.
-// Within double rounding of the scalar sums (another summation order).
-struct ResidualSums {
-  int valid = 0;
-  double residual_sq = 0, reference_sum = 0, reference_sq = 0;
-};
-ResidualSums warp_residual_sums_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame,
-                                     std::span<const float> x_ref);
-
 // x_ref ← α·x_ref + (1 − α)·W at the valid pixels (eq. 11), in one pass,
 // rounded as α·x_ref + (1 − α)·x in float. Returns the valid count.
 int warp_blend_reference_avx2(const SfiLayout& layout, const PatchMaps& maps, const GreyView& frame, float alpha,
