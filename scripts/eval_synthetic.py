@@ -15,6 +15,10 @@ Suites:
             small motion and at ±35° yaw: frame-0 error and whole-track error.
   focal     --init auto assuming the default focal (the frame width) on sequences
             rendered with other focal lengths.
+  conditioning  how far two backends' tracks of one sequence part (AVX2 and scalar
+            CPU, or --pair vulkan), at ±20° and ±35° yaw and with strong
+            expressions, for each --steps value (cca-track --first-step/--step),
+            with and without brightness rows.
 Figures per configuration: mean / p95 / max vertex error over the face width,
 frames beyond 10% (outside the occluded ones), head rotation error (mean angle
 of R_track·R_truthᵀ), animation-unit RMSE (all 9 units, all frames), frames
@@ -48,8 +52,9 @@ UNITS = ["upper_lip_raiser", "jaw_drop", "mouth_stretch", "lip_corner_depressor"
          "outer_brow_raiser", "eyes_closed", "yaw_left_eyeball", "yaw_right_eyeball"]
 
 
-def run(cmd, log=None):
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+def run(cmd, log=None, env=None):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       env=None if env is None else {**os.environ, **env})
     if r.returncode not in (0,):
         sys.exit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stdout[-2000:]}")
     if log:
@@ -154,9 +159,10 @@ class Runner:
                 self.texture + flags)
         return seq
 
-    def tracked(self, seq, name, init, flags):
+    def tracked(self, seq, name, init, flags, env=None):
         out = os.path.join(seq, name + ".csv")
-        run([self.track, os.path.join(seq, "video.mp4"), "--init", init, "--out", out] + flags, log=out + ".log")
+        run([self.track, os.path.join(seq, "video.mp4"), "--init", init, "--out", out] + flags + self.a.track_flags,
+            log=out + ".log", env=env)
         return score(out, os.path.join(seq, "truth.csv"))
 
 
@@ -221,6 +227,62 @@ def suite_auto(r, a):
                                              ("frame-0 depth", ("f0_tz", "{:+.3f}"))] + TRACK_COLUMNS)
 
 
+CONDITIONING_SEQUENCES = [("±20° yaw", []), ("±35° yaw", YAW35),
+                          ("strong expressions, ±30° yaw", ["--animation", "1.5", "--max-yaw", "30"])]
+# Two implementations of the same tracker whose per-call results differ by
+# float rounding only (~1e-6): the CPU backend with AVX2 and scalar, or (--pair
+# vulkan) Vulkan against the CPU. How far their tracks part measures how much
+# the tracker amplifies rounding.
+PAIRS = {"cpu": (("--backend", "cpu"), {}, ("--backend", "cpu"), {"CCA_CPU_SIMD": "off"}),
+         "vulkan": (("--backend", "cpu"), {}, ("--backend", "vulkan"), {})}
+
+
+def max_vertex_differences(a_csv, b_csv, n=113):
+    """Per frame: the largest vertex distance between two tracks over the face width (of a)."""
+    out = []
+    for a, b in zip(read_csv(a_csv), read_csv(b_csv)):
+        xs = [float(a[f"x_{v}"]) for v in range(n)]
+        out.append(max(math.hypot(float(a[f"x_{v}"]) - float(b[f"x_{v}"]), float(a[f"y_{v}"]) - float(b[f"y_{v}"]))
+                       for v in range(n)) / (max(xs) - min(xs)))
+    return out
+
+
+def step_flags(steps):
+    """cca-track flags for "S" (every iteration S) or "F/S" (a stage's first iteration F, the later ones S)."""
+    first, _, later = steps.partition("/")
+    return ["--first-step", first, "--step", later or first]
+
+
+def suite_conditioning(r, a):
+    rows = []
+    flags_a, env_a, flags_b, env_b = PAIRS[a.pair]
+    for seq_name, seq_flags in CONDITIONING_SEQUENCES:
+        if a.sequences and not any(w in seq_name for w in a.sequences):
+            continue
+        for conf, flags in [(f"step {s}", step_flags(s)) for s in a.steps]:
+            for photo_conf, photo_flags in PHOTOMETRIC[:3:2]:  # plain, train gradient
+                ms = []
+                for seed in a.seeds:
+                    seq = r.sequence("cond-" + slug(seq_name), seed, seq_flags)
+                    name = slug(f"{conf} {photo_conf}")
+                    m = r.tracked(seq, name + "-a", os.path.join(seq, "init.json"), flags + photo_flags + list(flags_a),
+                                  env_a)
+                    r.tracked(seq, name + "-b", os.path.join(seq, "init.json"), flags + photo_flags + list(flags_b),
+                              env_b)
+                    d = sorted(max_vertex_differences(os.path.join(seq, name + "-a.csv"),
+                                                      os.path.join(seq, name + "-b.csv")))
+                    m.update(d_max=d[-1], d_p95=d[min(len(d) - 1, int(0.95 * len(d)))], d_over=sum(x > 1e-3 for x in d))
+                    ms.append(m)
+                row = average(ms)
+                row.update(d_max=max(m["d_max"] for m in ms), d_p95=sum(m["d_p95"] for m in ms) / len(ms),
+                           d_over=sum(m["d_over"] for m in ms))
+                rows.append((f"{seq_name} · {conf} · {photo_conf}", row))
+                print(rows[-1][0], f"{row['d_max']:.2e} {row['mean']:.4f}", file=sys.stderr)
+    return table(rows, "sequence · step · brightness rows",
+                 [("tracks apart: max", ("d_max", "{:.1e}")), ("p95", ("d_p95", "{:.1e}")),
+                  ("frames > 0.1%", ("d_over", "{:d}"))] + TRACK_COLUMNS[:7])
+
+
 def suite_focal(r, a):
     rows = []
     w = int(a.size.split("x")[0])
@@ -271,7 +333,7 @@ def suite_variants(r, a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--suite", default="variants", choices=["variants", "light", "auto", "focal"])
+    ap.add_argument("--suite", default="variants", choices=["variants", "light", "auto", "focal", "conditioning"])
     ap.add_argument("--build", default="build")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     ap.add_argument("--frames", type=int, default=300)
@@ -286,7 +348,13 @@ def main():
     ap.add_argument("--starts", nargs="*", help="auto suite: only these starts (names as in the table)")
     ap.add_argument("--yaw35", action="store_true", help="light suite: ±35° yaw instead of cca-synth's ±20°")
     ap.add_argument("--small", action="store_true", help="light suite: small motion (±10° yaw) instead of ±20°")
+    ap.add_argument("--pair", default="cpu", choices=sorted(PAIRS),
+                    help="conditioning suite: the two backends compared (cpu: AVX2 against scalar; vulkan: against cpu)")
+    ap.add_argument("--steps", nargs="+", default=["1", "0.4", "1/0.4"],
+                    help="conditioning suite: the steps compared: S (every iteration) or F/S (first iteration F, later S)")
+    ap.add_argument("--track-flags", default="", help="extra cca-track flags for every run, e.g. \"--step 1\"")
     a = ap.parse_args()
+    a.track_flags = a.track_flags.split()
     os.makedirs(a.out, exist_ok=True)
     os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)
     r = Runner(a)

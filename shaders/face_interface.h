@@ -160,13 +160,13 @@ struct FacePush {
   std::uint32_t pose_mask;    // step.comp: bit k: write the maps of SFI kind k
   std::uint32_t param_first;  // step.comp: the stage's first state entry (its entries are contiguous)
   std::uint32_t param_count;  // step.comp: and how many
-  std::uint32_t reserved;
+  float step;                 // step.comp: the fraction of Δb applied (BatchSettings::first_step or step)
 };
 static_assert(sizeof(FacePush) == 32);
 static_assert(offsetof(FacePush, slot_count) == 0 && offsetof(FacePush, blocks) == 4 &&
               offsetof(FacePush, alpha) == 8 && offsetof(FacePush, mode) == 12 &&
               offsetof(FacePush, pose_mask) == 16 && offsetof(FacePush, param_first) == 20 &&
-              offsetof(FacePush, param_count) == 24);
+              offsetof(FacePush, param_count) == 24 && offsetof(FacePush, step) == 28);
 
 // One stream's part of a batch, written by the host.
 struct FaceBatchEntry {
@@ -214,7 +214,7 @@ layout(push_constant) uniform FacePush {
   uint pose_mask;
   uint param_first;
   uint param_count;
-  uint reserved;
+  float step;
 } pc;
 
 struct FaceBatchEntry {

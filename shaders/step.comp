@@ -48,7 +48,10 @@ void update_state(uint slot, uint stream) {
     for (uint k = 0u; k < 16u; ++k) b[k] = states[slot * 16u + k];
   }
   if ((pc.mode & FACE_STEP_UPDATE) != 0u) {
-    for (uint k = 0u; k < pc.param_count; ++k) b[pc.param_first + k] -= delta(slot, stream, k);
+    for (uint k = 0u; k < pc.param_count; ++k) {
+      precise float scaled = pc.step * delta(slot, stream, k);  // as iterate_frame (backend/host_frames.h)
+      b[pc.param_first + k] -= scaled;
+    }
     // clamp_animation (train/state_limits.h): NaN stays NaN.
     for (uint k = 0u; k < kAnimationUnits; ++k) {
       const vec2 range = texelFetch(mesh, int(kAnimationUnits * VERTEX_COUNT + k)).xy;

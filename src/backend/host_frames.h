@@ -46,18 +46,21 @@ class HostFrameBuffers {
 
 // Every iteration of every stage from `start`: the patch maps of the stage's
 // SFI at b, Δb = solve(stage index, maps) (the stage's entries, in order),
-// b ← clamp_animation(b − Δb). Returns the final b (possibly not usable).
+// b ← clamp_animation(b − s·Δb) with s = first_step at the stage's first
+// iteration and `step` after it (BatchSettings). Returns the final b (possibly
+// not usable).
 template <typename Solve>
 State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const SfiLayouts& layouts,
-                    const std::vector<LinearStage>& stages, const State& start, int iterations, PatchMaps& maps,
-                    Solve&& solve) {
+                    const std::vector<LinearStage>& stages, const State& start, int iterations, float first_step,
+                    float step, PatchMaps& maps, Solve&& solve) {
   State b = start;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const LinearStage& stage = stages[k];
     for (int it = 0; it < iterations; ++it) {
       patch_maps_at(geometry, camera, b, layouts[stage.sfi], maps);
       const Eigen::VectorXf& delta = solve(static_cast<int>(k), static_cast<const PatchMaps&>(maps));
-      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= delta[static_cast<Eigen::Index>(p)];
+      const float s = it == 0 ? first_step : step;
+      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= s * delta[static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);
     }
   }

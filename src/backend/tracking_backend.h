@@ -52,6 +52,10 @@ struct FrameResult {
 struct BatchSettings {
   int iterations = 5;    // eq. 10 iterations per stage
   float alpha = 0.99f;   // candidate x_ref = α·x_ref + (1−α)·x at the final state; 1: none
+  // Fraction of Δb applied at a stage's first iteration, and at the later
+  // ones (TrackerOptions::first_step, step).
+  float first_step = 1.0f;
+  float step = 1.0f;
 };
 
 class TrackingBackend {

@@ -241,7 +241,7 @@ void MultiTracker::submit(std::span<const StreamFrame> frames) {
     requests_[i].start = st.state;
     requests_[i].commit_reference = st.trusted;
   }
-  backend_->submit(requests_, {options_.iterations, options_.alpha});
+  backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step});
   pending_ = true;
 }
 

@@ -13,6 +13,8 @@ void TrackerOptions::Check() const {
   auto fail = [](const std::string& what) { throw std::invalid_argument("tracker option " + what); };
   if (iterations < 1 || iterations > 100) fail("iterations must be in 1..100");
   if (!(alpha >= 0.0f && alpha <= 1.0f)) fail("alpha must be in [0, 1]");
+  if (!(first_step > 0.0f && first_step <= 1.0f)) fail("first_step must be in (0, 1]");
+  if (!(step > 0.0f && step <= 1.0f)) fail("step must be in (0, 1]");
   if (!(perturbation.rotation_deg > 0.0f && perturbation.rotation_deg <= 45.0f))
     fail("rotation range must be in (0, 45] degrees");
   if (!(perturbation.translation_face_widths > 0.0f && perturbation.translation_face_widths <= 0.5f))

@@ -59,6 +59,20 @@ struct TrackerOptions {
   int variant = 3;        // paper section 4; 3 SFIs is the most precise
   int iterations = 5;     // eq. 10 iterations per stage and frame (paper: 5)
   float alpha = 0.99f;    // reference update x_ref ← α·x_ref + (1−α)·x̂ (eq. 11)
+  // Fractions of the regression's Δb taken at each stage's first iteration
+  // and at the later ones (eq. 10 takes all of it: 1 and 1, the default).
+  // G is fitted over the whole ±20° training range, where residuals
+  // saturate, so near the answer its local gain JᵀG on a moving face reaches
+  // 2–4 (measured along sequences): full steps overshoot there, the
+  // iterations oscillate, and float rounding grows into tracks of two
+  // backends 15–20% of the face width apart at ±35° yaw. Steps of 0.4 keep
+  // gains below 5 contracting (|1 − 0.4·g| < 1) and the two tracks within
+  // 1e-3, but converge slowly where the gain is small: the face lags fast
+  // motion, and under changing light with the brightness rows the error
+  // quadrupled, so damping is not the default yet. docs/TRACKING.md
+  // ("Conditioning") has the figures.
+  float first_step = 1.0f;
+  float step = 1.0f;
   unsigned seed = 1;      // training-grid combinations
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
   // Also train each stage on the other groups' states with a zero target, so

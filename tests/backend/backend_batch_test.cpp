@@ -111,7 +111,7 @@ TEST_F(BatchTest, WithoutIterationsTheDevicePosesTheMeshAsTheHostDoes) {
 TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
   const Streams streams(5);
   const auto [gpu, cpu] = two_backends(streams, /*cpu_reference=*/true);
-  const BatchSettings settings{3, 0.8f};
+  const BatchSettings settings{3, 0.8f, 0.7f, 0.4f};  // damped steps
   for (int frame = 0; frame < 3; ++frame) {
     // Stream s commits its previous frame's update on odd s only.
     std::vector<FrameRequest> batch = streams.requests(false);

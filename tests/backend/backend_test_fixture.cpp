@@ -73,4 +73,22 @@ State gentle_motion(const State& rest, int frame, float phase, bool lively) {
   return b;
 }
 
+State demanding_motion(const State& rest, int frame) {
+  const float t = static_cast<float>(frame) / 25.0f;
+  constexpr float k2pi = 2.0f * std::numbers::pi_v<float>;
+  State b = rest;
+  b[kRy] = 35.0f * std::sin(k2pi * t / 4.0f);
+  b[kRx] = 8.0f * std::sin(k2pi * t / 3.1f + 0.5f);
+  b[kRz] = 5.0f * std::sin(k2pi * t / 2.7f + 1.0f);
+  b[kTx] += 0.1f * std::sin(k2pi * t / 3.3f);
+  b[kJawDrop] = 0.25f * (1.0f - std::cos(k2pi * t / 2.0f));
+  b[kMouthStretch] = 0.3f * std::sin(k2pi * t / 2.2f);
+  b[kOuterBrowRaiser] = 0.3f * (1.0f - std::cos(k2pi * t / 1.9f));
+  b[kUpperLipRaiser] = 0.3f * std::sin(k2pi * t / 1.7f + 1.0f);
+  b[kLipCornerDepressor] = 0.3f * std::sin(k2pi * t / 2.3f + 2.0f);
+  b[kBrowLowerer] = 0.3f * std::sin(k2pi * t / 2.9f);
+  b[kEyesClosed] = 0.6f * std::exp(-std::pow((t - 1.2f) / 0.1f, 2.0f));
+  return b;
+}
+
 }  // namespace face::testing

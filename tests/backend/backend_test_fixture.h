@@ -43,4 +43,10 @@ std::shared_ptr<const SfiLayouts> test_layouts();
 // and a blink at 1.2 s.
 State gentle_motion(const State& rest, int frame, float phase, bool lively);
 
+// A face turning to ±35° of yaw and back within 4 s while the jaw opens to
+// 0.5 and closes again, the lips stretch and the brows rise: beyond the
+// training's ±20°, with the mouth opening onto a cavity Candide has no
+// triangles for.
+State demanding_motion(const State& rest, int frame);
+
 }  // namespace face::testing

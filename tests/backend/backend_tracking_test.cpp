@@ -18,12 +18,6 @@ constexpr double kMaxVertexError = 1e-3;  // of the face width, on every frame
 constexpr int kFrames = 45;
 
 // A smooth head motion with brow activity and a half blink, around `rest`.
-// Gentler than tracker_test's on purpose, and without its jaw drop: there
-// (the mouth opening onto a cavity the model lacks) the CPU tracker itself
-// turns a 1e-7 relative change of Δb into vertex differences of several
-// percent of the face width within 40 frames, so no two float
-// implementations could agree to 0.1%; here the same perturbation stays
-// around 1e-6.
 State trajectory(const State& rest, int frame, float phase) { return gentle_motion(rest, frame, phase, /*lively=*/true); }
 
 using TrackingTest = VulkanBackendTest;
@@ -50,6 +44,41 @@ TEST_F(TrackingTest, OneStreamFollowsTheCpuTrack) {
   }
   std::printf("1 stream, %d frames: worst vertex difference %.3g of the face width (CPU track vs truth: %.3g)\n",
               kFrames, worst, worst_truth);
+}
+
+// Where full steps (eq. 10, the default) oscillate: at ±35° of yaw with the
+// jaw opening, the update's local gain reaches 2–4, and with full steps the
+// two backends' tracks of this sequence part by 8e-3 of the face width (seed
+// 8: 3.5e-2) within 30 frames; damped steps (TrackerOptions first_step and
+// step 0.4) keep them within the 1e-3 bound (measured 2.5e-6). 640×480, as
+// users' video: at 360×288 the parting stays below the bound even with full
+// steps.
+TEST_F(TrackingTest, LargeYawAndAnOpeningJawFollowTheCpuTrack) {
+  constexpr int kDemandingFrames = 62;  // past the turn to 35° and most of the way back
+  FaceScene scene({640, 480}, 7);
+  const State rest = scene.rest(640.0f / 3.0f);
+  const cv::Mat first = scene.grey_at(demanding_motion(rest, 0));
+  const auto layouts = test_layouts();
+  TrackerOptions damped;
+  damped.first_step = damped.step = 0.4f;
+  Tracker cpu(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts);
+  Tracker vulkan(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts,
+                 make_backend(layouts));
+  double worst = 0, worst_truth = 0;
+  for (int f = 1; f < kDemandingFrames; ++f) {
+    const State truth = demanding_motion(rest, f);
+    const cv::Mat frame = scene.grey_at(truth);
+    const TrackedFrame want = cpu.track(frame);
+    const TrackedFrame got = vulkan.track(frame);
+    const double e = scene.max_vertex_error(got.state, want.state);
+    EXPECT_LE(e, kMaxVertexError) << "frame " << f;
+    EXPECT_EQ(got.success, want.success) << "frame " << f;
+    worst = std::max(worst, e);
+    worst_truth = std::max(worst_truth, scene.max_vertex_error(want.state, truth));
+  }
+  std::printf("±35° yaw with the jaw opening, %d frames: worst vertex difference %.3g of the face width "
+              "(CPU track vs truth: %.3g)\n",
+              kDemandingFrames, worst, worst_truth);
 }
 
 TEST_F(TrackingTest, SeveralStreamsOfDifferentSizesFollowTheCpuTrack) {

@@ -57,7 +57,9 @@ FrameResult by_single_passes(CpuBackend& backend, const Scene& scene, int s, con
       const PatchMaps* pointer = &maps;
       std::vector<Eigen::VectorXf> delta(1);
       backend.solve(static_cast<int>(k), one, {&pointer, 1}, delta);
-      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= delta[0][static_cast<Eigen::Index>(p)];
+      const float step = it == 0 ? settings.first_step : settings.step;
+      for (std::size_t p = 0; p < stage.params.size(); ++p)
+        b[stage.params[p]] -= step * delta[0][static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);
     }
   }
@@ -83,7 +85,7 @@ TEST_P(WholeFrame, EqualsTheSinglePassesBitForBit) {
     batched.set_frame(s, scene.frames[s]);
     single.set_frame(s, scene.frames[s]);
   }
-  const BatchSettings settings{3, 0.8f};
+  const BatchSettings settings{3, 0.8f, 0.7f, 0.4f};
   std::vector<State> finals(kStreams);
   bool clamped = false;
   for (int frame = 0; frame < 3; ++frame) {

@@ -63,6 +63,8 @@ TEST_F(CcaTrackCli, BadInputFailsCleanly) {
       {video + " --init '" + path("outside.json") + "'" + out, "outside the frame"},
       {video + init + " --out '" + path("no/such/folder/track.csv") + "'", "cannot write"},
       {video + init + out + " --backend metal", "not available"},
+      {video + init + out + " --step 0", "step must be in (0, 1]"},
+      {video + init + out + " --first-step 1.5", "first_step must be in (0, 1]"},
   };
   const int before = file_count();
   for (const auto& c : cases) {

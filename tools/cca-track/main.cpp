@@ -78,6 +78,7 @@ int run(Arguments& args) {
   args.roster.Check();
   args.tracker.photometric.augment_basis = face::parse_photometric_basis(args.photometric_augment);
   args.tracker.photometric.normalize = face::parse_photometric_basis(args.photometric_normalize);
+  args.tracker.Check();  // before any input is opened or output written
   const face::CandideModel model = face::load_wfm(face::locate_model(args.model));
   const auto layouts = face::SfiLayouts::build(model);
   face::InitialFaces initial_faces(model, args.detector,
@@ -219,8 +220,18 @@ int main(int argc, char** argv) {
   app.add_option("--model", args.model, face::tools::kModelOptionHelp);
   app.add_option("--alpha", args.tracker.alpha, "reference update weight alpha of eq. 11")->capture_default_str();
   app.add_option("--iterations", args.tracker.iterations, "iterations of eq. 10 per stage and frame")->capture_default_str();
+  app.add_option("--first-step", args.tracker.first_step,
+                 "fraction of Δb applied at each stage's first iteration (eq. 10: 1)")
+      ->capture_default_str();
+  app.add_option("--step", args.tracker.step,
+                 "fraction of Δb applied at the later iterations (eq. 10: 1; 0.4 damps the overshoot near the answer, "
+                 "see docs/TRACKING.md, Conditioning)")
+      ->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
+  app.add_option("--ridge", args.tracker.regression.ridge,
+                 "Tikhonov damping of G, relative to A1's largest squared singular value (0: the minimum-norm fit)")
+      ->capture_default_str();
   app.add_option("--regression-solver", args.regression_solver,
                  "how G is fitted: auto (ridge-cholesky wherever it gives spectral's G), spectral (Weenink's CCA, "
                  "the reference) or ridge-cholesky")

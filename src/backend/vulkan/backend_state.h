@@ -79,6 +79,8 @@ struct BackendState {
     std::uint32_t slots = 0;
     int iterations = -1;
     float alpha = -1;
+    float first_step = -1;
+    float step = -1;
     bool profiled = false;
     auto operator<=>(const Recording&) const = default;
   };

@@ -22,7 +22,7 @@ std::uint32_t sfi_bit(SfiKind sfi) { return 1u << static_cast<int>(sfi); }
 // A pass's push constants (slot count and α are filled in per recording).
 shaders::FacePush push_of(std::uint32_t blocks, std::uint32_t mode = 0, std::uint32_t pose_mask = 0,
                           std::uint32_t param_first = 0, std::uint32_t param_count = 0) {
-  return {0u, blocks, 0.0f, mode, pose_mask, param_first, param_count, 0u};
+  return {0u, blocks, 0.0f, mode, pose_mask, param_first, param_count, 1.0f};
 }
 
 std::vector<vkc::SpecConstant> directory_constants(const SfiDirectory& d) {
@@ -119,8 +119,9 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
       const bool last = stage == last_stage && it == r.iterations - 1;
       const SfiKind next = it + 1 < r.iterations ? shape.sfi : stages[std::min(stage + 1, last_stage)].sfi;
       const std::uint32_t mode = FACE_STEP_UPDATE | (last ? FACE_STEP_FINAL : 0u);
-      pass(Kernel::kStep, stage, push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params),
-           n, 1);
+      shaders::FacePush push = push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params);
+      push.step = it == 0 ? r.first_step : r.step;
+      pass(Kernel::kStep, stage, push, n, 1);
     }
   }
   const int pose_stage = streams.stage_of(SfiKind::kPose);
@@ -189,7 +190,7 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
     e.flags = q.commit_reference && has_candidate_[q.stream] ? FACE_BATCH_COMMIT : 0u;
   }
 
-  const Recording wanted{n, settings.iterations, settings.alpha, batch_profile.active()};
+  const Recording wanted{n, settings.iterations, settings.alpha, settings.first_step, settings.step, batch_profile.active()};
   if (recording_stale(wanted)) {
     context.record_batch([&](vkc::CommandBuffer& cmd) { record_batch(cmd, wanted); });
     recorded_ = wanted;

@@ -100,7 +100,7 @@ const float* BackendState::run_pass(const PassRequest& r) {
       sums && !single_block
           ? &pipelines.get({Kernel::kReduce, shape.pixels, shape.patches, shape.params, out_vec4, bias, false})
           : nullptr;
-  const shaders::FacePush push{slots, blocks, r.alpha, 0u, 0u, 0u, 0u, 0u};
+  const shaders::FacePush push{slots, blocks, r.alpha, 0u, 0u, 0u, 0u, 1.0f};
   const std::string& sfi = streams.layouts()[shape.sfi].name;
   // What a capture tool or a validation message shows for the dispatch.
   const std::string region = " · stage " + std::to_string(r.stage) + " (" + sfi + ") · " + std::to_string(slots) +
