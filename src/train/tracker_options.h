@@ -67,10 +67,12 @@ struct TrackerOptions {
   // iterations oscillate, and float rounding grows into tracks of two
   // backends 15–20% of the face width apart at ±35° yaw. Steps of 0.4 keep
   // gains below 5 contracting (|1 − 0.4·g| < 1) and the two tracks within
-  // 1e-3, but converge slowly where the gain is small: the face lags fast
-  // motion, and under changing light with the brightness rows the error
-  // quadrupled, so damping is not the default yet. docs/TRACKING.md
-  // ("Conditioning") has the figures.
+  // 1e-3 and track better on the lighting and photo-face suites, but
+  // converge slowly where the gain is small: the face lags fast motion
+  // (fixed by 8 iterations), and under fast light changes with the
+  // brightness rows the mouth units drifted in one test (not fixed), so
+  // damping is not the default yet. docs/TRACKING.md ("Conditioning") has
+  // the figures.
   float first_step = 1.0f;
   float step = 1.0f;
   unsigned seed = 1;      // training-grid combinations

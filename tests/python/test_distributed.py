@@ -58,11 +58,18 @@ class Cluster:
         self.processes, self.workers = [], {}
         self._start(["distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
                      "--scheduler-file", str(self.file)], "scheduler")
+        # The file appears before dask has written it whole: wait until it parses.
         deadline = time.monotonic() + 30
-        while not self.file.exists():
+        while (address := self._address()) is None:
             assert time.monotonic() < deadline, "the scheduler did not start in 30 s"
             time.sleep(0.1)
-        self.address = json.loads(self.file.read_text())["address"]
+        self.address = address
+
+    def _address(self):
+        try:
+            return json.loads(self.file.read_text())["address"]
+        except (FileNotFoundError, json.JSONDecodeError, KeyError):
+            return None
 
     def _start(self, module_args, name):
         log = open(self.folder / f"{name}.log", "wb")
