@@ -67,7 +67,8 @@ struct TrackerOptions {
   // iterations oscillate, and float rounding grows into tracks of two
   // backends 15–20% of the face width apart at ±35° yaw. Steps of 0.4 keep
   // gains below 5 contracting (|1 − 0.4·g| < 1) and the two tracks within
-  // 1e-3 and track better on the lighting and photo-face suites, but
+  // 1e-3 (0.3 on a held-out ±35° sequence, whose gains beyond the training's
+  // ±20° exceed 5) and track better on the lighting and photo-face suites, but
   // converge slowly where the gain is small: the face lags fast motion
   // (fixed by 8 iterations), and under fast light changes with the
   // brightness rows the mouth units drifted in one test (not fixed), so

@@ -50,7 +50,8 @@ TEST_F(TrackingTest, OneStreamFollowsTheCpuTrack) {
 // jaw opening, the update's local gain reaches 2–4, and with full steps the
 // two backends' tracks of this sequence part by 8e-3 of the face width (seed
 // 8: 3.5e-2) within 30 frames; damped steps (TrackerOptions first_step and
-// step 0.4) keep them within the 1e-3 bound (measured 2.5e-6). 640×480, as
+// step 0.3, docs/TRACKING.md "Conditioning") keep them within the 1e-3 bound
+// (measured 4e-7; 0.4: 2.5e-6). 640×480, as
 // users' video: at 360×288 the parting stays below the bound even with full
 // steps.
 TEST_F(TrackingTest, LargeYawAndAnOpeningJawFollowTheCpuTrack) {
@@ -60,7 +61,7 @@ TEST_F(TrackingTest, LargeYawAndAnOpeningJawFollowTheCpuTrack) {
   const cv::Mat first = scene.grey_at(demanding_motion(rest, 0));
   const auto layouts = test_layouts();
   TrackerOptions damped;
-  damped.first_step = damped.step = 0.4f;
+  damped.first_step = damped.step = 0.3f;
   Tracker cpu(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts);
   Tracker vulkan(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts,
                  make_backend(layouts));
