@@ -229,6 +229,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");
+  app.add_option("--train-rotation", args.tracker.perturbation.rotation_deg,
+                 "largest rotation of the training perturbations, degrees (paper: 20)")
+      ->capture_default_str();
   app.add_option("--ridge", args.tracker.regression.ridge,
                  "Tikhonov damping of G, relative to A1's largest squared singular value (0: the minimum-norm fit)")
       ->capture_default_str();
