@@ -27,6 +27,12 @@ struct CCA_TRACKER_API Options {
   int variant = 3;        // 1, 2 or 3 stabilized face images (paper section 4)
   int iterations = 5;     // iterations per stage and frame (paper eq. 10)
   float alpha = 0.99f;    // reference update weight (paper eq. 11), in [0, 1]
+  // Fractions of each update applied, at a stage's first iteration and at the
+  // later ones, in (0, 1]; 1 and 1 are the paper's eq. 10. 0.3 and 0.3 make
+  // two backends' tracks agree at large yaw, but lag fast motion
+  // (docs/TRACKING.md, "Conditioning").
+  float first_step = 1.0f;
+  float step = 1.0f;
   bool train_invariance = true;  // train each stage to ignore the others' parameters
   // Receives one line per decision worth knowing (device chosen, face found);
   // nothing is printed when empty.

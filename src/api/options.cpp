@@ -22,6 +22,8 @@ face::TrackerOptions tracker_options(const Options& options) {
   out.variant = options.variant;
   out.iterations = options.iterations;
   out.alpha = options.alpha;
+  out.first_step = options.first_step;
+  out.step = options.step;
   out.train_invariance = options.train_invariance;
   return out;
 }

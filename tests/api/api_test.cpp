@@ -167,6 +167,9 @@ TEST_F(Api, MisuseFailsWithAClearError) {
   ct::Options variant = cpu();
   variant.variant = 4;
   EXPECT_NE(error_of([&] { ct::Tracker(model(), variant); }).find("variant"), std::string::npos);
+  ct::Options step = cpu();
+  step.step = 0.0f;
+  EXPECT_NE(error_of([&] { step.check(); }).find("step must be in (0, 1]"), std::string::npos);
 
   ct::Tracker tracker(model(), cpu());
   EXPECT_NE(error_of([&] { tracker.add_stream(ct::Start::init_json("{ not json"), frames_[0]); }).find("not valid JSON"),
