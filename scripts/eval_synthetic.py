@@ -253,8 +253,30 @@ def step_flags(steps):
     return ["--first-step", first, "--step", later or first]
 
 
+def plot_conditioning(curves, a):
+    """Per frame, how far the pair's tracks are apart: one panel per sequence, one line per step."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing: no plot", file=sys.stderr)
+        return
+    fig, axes = plt.subplots(1, len(curves), figsize=(4.2 * len(curves), 3.6), sharey=True, squeeze=False)
+    for ax, (seq_name, by_step) in zip(axes[0], curves.items()):
+        for conf, d in by_step.items():
+            ax.semilogy(range(len(d)), [max(x, 1e-8) for x in d], label=conf, lw=1)
+        ax.axhline(1e-3, color="k", ls=":", lw=0.8, label="0.1% target")
+        ax.set_title(f"{seq_name}, seed {a.seeds[0]}", fontsize=9)
+        ax.set_xlabel("frame")
+    axes[0][0].set_ylabel(f"{a.pair} pair apart / face width")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.docs, "figures", "synthetic-conditioning.png"), dpi=100)
+
+
 def suite_conditioning(r, a):
-    rows = []
+    rows, curves = [], {}
     flags_a, env_a, flags_b, env_b = PAIRS[a.pair]
     for seq_name, seq_flags in CONDITIONING_SEQUENCES:
         if a.sequences and not any(w in seq_name for w in a.sequences):
@@ -269,8 +291,10 @@ def suite_conditioning(r, a):
                                   env_a)
                     r.tracked(seq, name + "-b", os.path.join(seq, "init.json"), flags + photo_flags + list(flags_b),
                               env_b)
-                    d = sorted(max_vertex_differences(os.path.join(seq, name + "-a.csv"),
-                                                      os.path.join(seq, name + "-b.csv")))
+                    d = max_vertex_differences(os.path.join(seq, name + "-a.csv"), os.path.join(seq, name + "-b.csv"))
+                    if seed == a.seeds[0] and photo_conf == "plain":
+                        curves.setdefault(seq_name, {})[conf] = d
+                    d = sorted(d)
                     m.update(d_max=d[-1], d_p95=d[min(len(d) - 1, int(0.95 * len(d)))], d_over=sum(x > 1e-3 for x in d))
                     ms.append(m)
                 row = average(ms)
@@ -278,6 +302,7 @@ def suite_conditioning(r, a):
                            d_over=sum(m["d_over"] for m in ms))
                 rows.append((f"{seq_name} · {conf} · {photo_conf}", row))
                 print(rows[-1][0], f"{row['d_max']:.2e} {row['mean']:.4f}", file=sys.stderr)
+    plot_conditioning(curves, a)
     return table(rows, "sequence · step · brightness rows",
                  [("tracks apart: max", ("d_max", "{:.1e}")), ("p95", ("d_p95", "{:.1e}")),
                   ("frames > 0.1%", ("d_over", "{:d}"))] + TRACK_COLUMNS[:7])
@@ -350,7 +375,7 @@ def main():
     ap.add_argument("--small", action="store_true", help="light suite: small motion (±10° yaw) instead of ±20°")
     ap.add_argument("--pair", default="cpu", choices=sorted(PAIRS),
                     help="conditioning suite: the two backends compared (cpu: AVX2 against scalar; vulkan: against cpu)")
-    ap.add_argument("--steps", nargs="+", default=["1", "0.4", "1/0.4"],
+    ap.add_argument("--steps", nargs="+", default=["1", "0.4", "0.3"],
                     help="conditioning suite: the steps compared: S (every iteration) or F/S (first iteration F, later S)")
     ap.add_argument("--track-flags", default="", help="extra cca-track flags for every run, e.g. \"--step 1\"")
     a = ap.parse_args()
