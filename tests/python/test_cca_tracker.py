@@ -116,6 +116,14 @@ def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
     assert isinstance(got.text, bytes) and got.text == out.read_bytes()
     assert got.frames == 5 and got.lost == 0 and got.fps > 0 and not got.ended_early
     assert got.backend.startswith("cpu")
+    # Damped steps reach the tracker as cca-track's --first-step/--step do, and change the track.
+    damped = tmp_path / "damped.csv"
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),
+                    "--out", str(damped), "--backend", "cpu", "--frames", "5", "--first-step", "0.3", "--step", "0.3"],
+                   check=True, capture_output=True)
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
+                                      first_step=0.3, step=0.3)
+    assert got.text == damped.read_bytes() != out.read_bytes()
 
 
 def cca_track_csv(video, out, *flags):
@@ -190,6 +198,8 @@ def test_errors_are_python_exceptions_with_the_message(seq):
         cca_tracker.track_video(video, init=seq / "missing.json", backend="cpu")
     with pytest.raises(cca_tracker.Error, match="not available"):
         cca_tracker.track_video(video, init=init, backend="metal")
+    with pytest.raises(cca_tracker.Error, match=r"step must be in \(0, 1\]"):
+        cca_tracker.Tracker(backend="cpu", step=0)
     with pytest.raises(cca_tracker.Error, match="does not exist"):
         cca_tracker.Model(seq / "no-such.wfm")
     with pytest.raises(TypeError, match="init must be"):
