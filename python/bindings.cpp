@@ -254,7 +254,8 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
                                bool relocate, int max_frames, int variant, int iterations, float alpha,
                                float first_step, float step, bool train_invariance, int max_faces, int detect_every,
                                int forget_after, int init_frames) {
-  VideoArguments a{backend, device, detector, relocate, variant, iterations, alpha, first_step, step, train_invariance, {}};
+  VideoArguments a{backend, device, detector, relocate, variant, iterations,
+                   alpha, first_step, step, train_invariance, {}};
   a.video.max_frames = max_frames;
   a.video.max_faces = max_faces;
   a.video.detect_every = detect_every;

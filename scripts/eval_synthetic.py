@@ -84,11 +84,17 @@ def rotation_error_deg(a, b):
     return math.degrees(math.acos(max(-1.0, min(1.0, (trace - 1) / 2))))
 
 
-def vertex_error(a, b, n=113):
+def vertex_distances(a, b, n=113):
+    """Each vertex's distance between rows a and b, over the width of b's face."""
     xs = [float(b[f"x_{v}"]) for v in range(n)]
     width = max(xs) - min(xs)
-    return sum(math.hypot(float(a[f"x_{v}"]) - float(b[f"x_{v}"]), float(a[f"y_{v}"]) - float(b[f"y_{v}"]))
-               for v in range(n)) / n / width
+    return [math.hypot(float(a[f"x_{v}"]) - float(b[f"x_{v}"]), float(a[f"y_{v}"]) - float(b[f"y_{v}"])) / width
+            for v in range(n)]
+
+
+def vertex_error(a, b):
+    d = vertex_distances(a, b)
+    return sum(d) / len(d)
 
 
 def score(track_csv, truth_csv):
@@ -237,14 +243,9 @@ PAIRS = {"cpu": (("--backend", "cpu"), {}, ("--backend", "cpu"), {"CCA_CPU_SIMD"
          "vulkan": (("--backend", "cpu"), {}, ("--backend", "vulkan"), {})}
 
 
-def max_vertex_differences(a_csv, b_csv, n=113):
+def max_vertex_differences(a_csv, b_csv):
     """Per frame: the largest vertex distance between two tracks over the face width (of a)."""
-    out = []
-    for a, b in zip(read_csv(a_csv), read_csv(b_csv)):
-        xs = [float(a[f"x_{v}"]) for v in range(n)]
-        out.append(max(math.hypot(float(a[f"x_{v}"]) - float(b[f"x_{v}"]), float(a[f"y_{v}"]) - float(b[f"y_{v}"]))
-                       for v in range(n)) / (max(xs) - min(xs)))
-    return out
+    return [max(vertex_distances(b, a)) for a, b in zip(read_csv(a_csv), read_csv(b_csv))]
 
 
 def step_flags(steps):

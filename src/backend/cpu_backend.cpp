@@ -187,7 +187,8 @@ FrameResult CpuBackend::track_one(Stream& s, const FrameRequest& request, const 
   s.has_candidate = false;
   const FaceGeometry& geometry = *s.geometry;
   const State b = iterate_frame(geometry, s.camera, *layouts_, s.face.stages, request.start, settings.iterations,
-                                settings.first_step, settings.step, scratch.maps, [&](int stage, const PatchMaps& maps) -> const Eigen::VectorXf& {
+                                settings.first_step, settings.step, scratch.maps,
+                                [&](int stage, const PatchMaps& maps) -> const Eigen::VectorXf& {
                                   solve_one(s, stage, maps, scratch, scratch.delta);
                                   return scratch.delta;
                                 });

@@ -60,7 +60,8 @@ State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const Sf
       patch_maps_at(geometry, camera, b, layouts[stage.sfi], maps);
       const Eigen::VectorXf& delta = solve(static_cast<int>(k), static_cast<const PatchMaps&>(maps));
       const float s = it == 0 ? first_step : step;
-      for (std::size_t p = 0; p < stage.params.size(); ++p) b[stage.params[p]] -= s * delta[static_cast<Eigen::Index>(p)];
+      for (std::size_t p = 0; p < stage.params.size(); ++p)
+        b[stage.params[p]] -= s * delta[static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);
     }
   }

@@ -18,6 +18,12 @@ constexpr double kMaxVertexError = 1e-3;  // of the face width, on every frame
 constexpr int kFrames = 45;
 
 // A smooth head motion with brow activity and a half blink, around `rest`.
+// Gentler than tracker_test's on purpose, and without its jaw drop: there,
+// with full steps (the default), the CPU tracker itself turns a 1e-7
+// relative change of Δb into vertex differences of several percent of the
+// face width within 40 frames; here the same perturbation stays around
+// 1e-6. LargeYawAndAnOpeningJawFollowTheCpuTrack below takes such motion,
+// with damped steps.
 State trajectory(const State& rest, int frame, float phase) { return gentle_motion(rest, frame, phase, /*lively=*/true); }
 
 using TrackingTest = VulkanBackendTest;
@@ -51,9 +57,8 @@ TEST_F(TrackingTest, OneStreamFollowsTheCpuTrack) {
 // two backends' tracks of this sequence part by 8e-3 of the face width (seed
 // 8: 3.5e-2) within 30 frames; damped steps (TrackerOptions first_step and
 // step 0.3, docs/TRACKING.md "Conditioning") keep them within the 1e-3 bound
-// (measured 4e-7; 0.4: 2.5e-6). 640×480, as
-// users' video: at 360×288 the parting stays below the bound even with full
-// steps.
+// (measured 4e-7; 0.4: 2.5e-6). 640×480, as users' video: at 360×288 the
+// parting stays below the bound even with full steps.
 TEST_F(TrackingTest, LargeYawAndAnOpeningJawFollowTheCpuTrack) {
   constexpr int kDemandingFrames = 62;  // past the turn to 35° and most of the way back
   FaceScene scene({640, 480}, 7);

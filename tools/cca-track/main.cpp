@@ -224,8 +224,8 @@ int main(int argc, char** argv) {
                  "fraction of Δb applied at each stage's first iteration (eq. 10: 1)")
       ->capture_default_str();
   app.add_option("--step", args.tracker.step,
-                 "fraction of Δb applied at the later iterations (eq. 10: 1; 0.4 damps the overshoot near the answer, "
-                 "see docs/TRACKING.md, Conditioning)")
+                 "fraction of Δb applied at the later iterations (eq. 10: 1; 0.3 with --first-step 0.3 damps the "
+                 "overshoot, see docs/TRACKING.md, Conditioning)")
       ->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");

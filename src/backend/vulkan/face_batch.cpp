@@ -119,7 +119,8 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
       const bool last = stage == last_stage && it == r.iterations - 1;
       const SfiKind next = it + 1 < r.iterations ? shape.sfi : stages[std::min(stage + 1, last_stage)].sfi;
       const std::uint32_t mode = FACE_STEP_UPDATE | (last ? FACE_STEP_FINAL : 0u);
-      shaders::FacePush push = push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params);
+      shaders::FacePush push =
+          push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params);
       push.step = it == 0 ? r.first_step : r.step;
       pass(Kernel::kStep, stage, push, n, 1);
     }
@@ -190,7 +191,8 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
     e.flags = q.commit_reference && has_candidate_[q.stream] ? FACE_BATCH_COMMIT : 0u;
   }
 
-  const Recording wanted{n, settings.iterations, settings.alpha, settings.first_step, settings.step, batch_profile.active()};
+  const Recording wanted{n, settings.iterations, settings.alpha, settings.first_step, settings.step,
+                         batch_profile.active()};
   if (recording_stale(wanted)) {
     context.record_batch([&](vkc::CommandBuffer& cmd) { record_batch(cmd, wanted); });
     recorded_ = wanted;
