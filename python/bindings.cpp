@@ -230,7 +230,7 @@ struct VideoArguments {
   std::string backend, device, detector;
   bool relocate = true;
   int variant = 3, iterations = 5;
-  float alpha = 0.99f, first_step = 1.0f, step = 1.0f;
+  float alpha = 0.99f, first_step = cca_tracker::Options{}.first_step, step = cca_tracker::Options{}.step;
   bool train_invariance = true;
   cca_tracker::VideoOptions video;
 };
@@ -389,11 +389,13 @@ PYBIND11_MODULE(_core, m) {
                                  log));
            }),
            "model"_a = py::none(), "backend"_a = "auto", "device"_a = "", "detector"_a = "auto", "relocate"_a = true,
-           "variant"_a = 3, "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = 1.0f, "step"_a = 1.0f,
+           "variant"_a = 3, "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,
+           "step"_a = cca_tracker::Options{}.step,
            "train_invariance"_a = true, "log"_a = py::none(),
            "backend: cpu, vulkan or auto; device: Vulkan device index or name part; detector: auto, dlib or haar "
            "(for init='auto' and for finding a lost face when relocate); first_step, step: the fraction of each update "
-           "applied at a stage's first iteration and at the later ones (1: the paper's); log: a callable for one-line "
+           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); log: a "
+           "callable for one-line "
            "notes.")
       .def("add_stream", &PyTracker::add_stream, "first_frame"_a, "init"_a = "auto",
            "Trains a new stream on its first frame; init: 'auto', an INIT.json path or its content as a dict. "
@@ -425,7 +427,8 @@ PYBIND11_MODULE(_core, m) {
   const cca_tracker::VideoOptions video;
 #define CCA_VIDEO_KEYWORDS                                                                                          \
   py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0, "variant"_a = 3,  \
-      "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = 1.0f, "step"_a = 1.0f, "train_invariance"_a = true,  \
+      "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                  \
+      "step"_a = cca_tracker::Options{}.step, "train_invariance"_a = true,                                          \
       "max_faces"_a = video.max_faces,                                                                              \
       "detect_every"_a = video.detect_every, "forget_after"_a = video.forget_after,                                 \
       "init_frames"_a = video.init_frames, "log"_a = py::none()

@@ -45,7 +45,7 @@ void store_block_sum(uint slot, uint block, uint stream, inout vec4 acc[MAX_OUT_
   if (gl_LocalInvocationID.x != 0u) return;
   if (SINGLE_BLOCK) {
     for (uint k = 0u; k < OUT_VEC4; ++k) {
-      deltas[slot * OUT_VEC4 + k] = ADD_BIAS ? acc[k] + texelFetch(bias, int(stream * OUT_VEC4 + k)) : acc[k];
+      deltas[slot * OUT_VEC4 + k] = ADD_BIAS ? acc[k] + texelFetch(bias, bias_texel(stream, k)) : acc[k];
     }
   } else {
     for (uint k = 0u; k < OUT_VEC4; ++k) partials[(slot * pc.blocks + block) * OUT_VEC4 + k] = acc[k];

@@ -22,9 +22,10 @@
 
 // ---- Bindings (set 0) ----
 // The stage's model rows, per stream and SFI pixel (in SFI-vector order):
-// MODEL_TEXELS RGBA32F texels holding G's row in slots 0..p−1, zeros, and
-// x_ref in the last slot (.w of the last texel), so that G and x_ref come in
-// the same fetches.
+// MODEL_TEXELS RGBA32F texels holding G's row in slots 0..p−1, with a
+// refinement (MODELS = 2) the refinement's G's row from slot 4·G_TEXELS on,
+// zeros, and x_ref in the last slot (.w of the last texel), so that G and
+// x_ref come in the same fetches.
 #define FACE_BINDING_MODEL 0
 // The same memory, writable one float at a time (the reference update). R32F storage texel buffer.
 #define FACE_BINDING_MODEL_RW 1
@@ -44,7 +45,8 @@
 // chain pixel → patch map → frame starts without waiting for memory (with
 // the word in each stream's model rows instead, solve.comp ran 1.6-1.9× slower).
 #define FACE_BINDING_PIXELS 6
-// Per stream of this stage: the bias output_mean − input_mean·G, OUT_VEC4 texels. RGBA32F.
+// Per stream of this stage: the bias output_mean − input_mean·G, OUT_VEC4
+// texels, then the refinement's (MODELS = 2). RGBA32F.
 #define FACE_BINDING_BIAS 7
 // Partial sums, OUT_VEC4 vec4 per (slot, block): storage buffer of vec4.
 #define FACE_BINDING_PARTIALS 8
@@ -98,6 +100,7 @@
 #define FACE_SPEC_SFI_PATCHES_0 12
 #define FACE_SPEC_SFI_TABLE_BASE_0 15
 #define FACE_SPEC_SFI_MAPS_OFFSET_0 18
+#define FACE_SPEC_MODELS 21         // regressions in the model rows: 1, or 2 with a refinement
 
 // Frame layouts (the bilinear sample needs p[j], p[j+1], p[j+w], p[j+w+1]):
 // bytes: R8_UNORM, the frame as it is; 4 fetches per sample.
@@ -141,9 +144,15 @@
 
 namespace face::shaders {
 
-// RGBA32F texels per pixel in the model rows of a stage with `params` parameters (G's row and x_ref).
-constexpr std::uint32_t model_texels(std::uint32_t params) { return (params + 1u + 3u) / 4u; }
+// RGBA32F texels of one G row of a stage with `params` parameters.
+constexpr std::uint32_t g_texels(std::uint32_t params) { return (params + 3u) / 4u; }
+// RGBA32F texels per pixel in the model rows of a stage with `params`
+// parameters and `models` regressions (G's rows and x_ref).
+constexpr std::uint32_t model_texels(std::uint32_t params, std::uint32_t models = 1) {
+  return (params + 4u + (models - 1u) * 4u * g_texels(params)) / 4u;
+}
 static_assert(model_texels(3) == 1 && model_texels(4) == 2 && model_texels(6) == 2 && model_texels(15) == 4);
+static_assert(model_texels(4, 2) == 3 && model_texels(5, 2) == 4 && model_texels(6, 2) == 4 && model_texels(3, 2) == 2);
 
 // The word of FACE_BINDING_PIXELS: col | row << 8 | region << 16 | patch << 19.
 constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t region, std::uint32_t patch) {
@@ -161,12 +170,14 @@ struct FacePush {
   std::uint32_t param_first;  // step.comp: the stage's first state entry (its entries are contiguous)
   std::uint32_t param_count;  // step.comp: and how many
   float step;                 // step.comp: the fraction of Δb applied (BatchSettings::first_step or step)
+  std::uint32_t refinement;   // solve.comp: 1: the refinement's G (MODELS = 2), 0: the stage's G
 };
-static_assert(sizeof(FacePush) == 32);
+static_assert(sizeof(FacePush) == 36);
 static_assert(offsetof(FacePush, slot_count) == 0 && offsetof(FacePush, blocks) == 4 &&
               offsetof(FacePush, alpha) == 8 && offsetof(FacePush, mode) == 12 &&
               offsetof(FacePush, pose_mask) == 16 && offsetof(FacePush, param_first) == 20 &&
-              offsetof(FacePush, param_count) == 24 && offsetof(FacePush, step) == 28);
+              offsetof(FacePush, param_count) == 24 && offsetof(FacePush, step) == 28 &&
+              offsetof(FacePush, refinement) == 32);
 
 // One stream's part of a batch, written by the host.
 struct FaceBatchEntry {
@@ -215,6 +226,7 @@ layout(push_constant) uniform FacePush {
   uint param_first;
   uint param_count;
   float step;
+  uint refinement;
 } pc;
 
 struct FaceBatchEntry {
@@ -248,7 +260,12 @@ layout(constant_id = FACE_SPEC_SFI_TABLE_BASE_0 + 2) const uint SFI_TABLE_BASE_2
 layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0) const uint SFI_MAPS_OFFSET_0 = 0;
 layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0 + 1) const uint SFI_MAPS_OFFSET_1 = 0;
 layout(constant_id = FACE_SPEC_SFI_MAPS_OFFSET_0 + 2) const uint SFI_MAPS_OFFSET_2 = 0;
-const uint MODEL_TEXELS = (PARAM_COUNT + 4u) / 4u;
+layout(constant_id = FACE_SPEC_MODELS) const uint MODELS = 1;
+const uint G_TEXELS = (PARAM_COUNT + 3u) / 4u;
+// shaders::model_texels (no ?: : a specialization constant's expression)
+const uint MODEL_TEXELS = (PARAM_COUNT + 4u + (MODELS - 1u) * 4u * G_TEXELS) / 4u;
+// Texel k of the stream's bias (FACE_BINDING_BIAS) of the regression pc.refinement names.
+int bias_texel(uint stream, uint k) { return int((stream * MODELS + pc.refinement) * OUT_VEC4 + k); }
 #endif
 
 #endif

@@ -18,6 +18,6 @@ void main() {
   const uint k = id % OUT_VEC4;
   vec4 sum = vec4(0.0);
   for (uint b = 0u; b < pc.blocks; ++b) sum += partials[(slot * pc.blocks + b) * OUT_VEC4 + k];
-  if (ADD_BIAS) sum += texelFetch(bias, int(texelFetch(slots, int(slot)).w * OUT_VEC4 + k));
+  if (ADD_BIAS) sum += texelFetch(bias, bias_texel(texelFetch(slots, int(slot)).w, k));
   deltas[id] = sum;
 }

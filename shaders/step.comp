@@ -36,7 +36,7 @@ float delta(uint slot, uint stream, uint k) {
   } else {
     d = vec4(0.0);
     for (uint blk = 0u; blk < pc.blocks; ++blk) d += partials[(slot * pc.blocks + blk) * OUT_VEC4 + v];
-    d += texelFetch(bias, int(stream * OUT_VEC4 + v));
+    d += texelFetch(bias, bias_texel(stream, v));
   }
   return d[k % 4u];
 }

@@ -28,11 +28,18 @@ struct CCA_TRACKER_API Options {
   int iterations = 5;     // iterations per stage and frame (paper eq. 10)
   float alpha = 0.99f;    // reference update weight (paper eq. 11), in [0, 1]
   // Fractions of each update applied, at a stage's first iteration and at the
-  // later ones, in (0, 1]; 1 and 1 are the paper's eq. 10. 0.3 and 0.3 make
-  // two backends' tracks agree at large yaw, but lag fast motion
+  // later ones, in (0, 1]; 1 and 1 are the paper's eq. 10. Damped steps keep
+  // the iterations from overshooting, so that two backends' tracks agree
   // (docs/TRACKING.md, "Conditioning").
-  float first_step = 1.0f;
-  float step = 1.0f;
+  float first_step = 0.4f;
+  float step = 0.4f;
+  // A second regression per stage, trained on perturbations this fraction of
+  // the training ranges, for the iterations from refine_from on; 0: one
+  // regression per stage, as the paper (docs/TRACKING.md, "Refinement").
+  float refine_scale = 0.15f;
+  int refine_from = 2;
+  // Each frame starts this fraction of the last frame's head motion ahead, in [0, 1].
+  float motion_prediction = 0.5f;
   bool train_invariance = true;  // train each stage to ignore the others' parameters
   // Receives one line per decision worth knowing (device chosen, face found);
   // nothing is printed when empty.

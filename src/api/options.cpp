@@ -24,6 +24,9 @@ face::TrackerOptions tracker_options(const Options& options) {
   out.alpha = options.alpha;
   out.first_step = options.first_step;
   out.step = options.step;
+  out.refinement.scale = options.refine_scale;
+  out.refinement.from_iteration = options.refine_from;
+  out.motion_prediction = options.motion_prediction;
   out.train_invariance = options.train_invariance;
   return out;
 }

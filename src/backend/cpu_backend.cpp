@@ -32,7 +32,10 @@ std::string CpuBackend::name() const {
 CpuBackend::Stream CpuBackend::make_stream(const TrainedFace& face) {
   Stream s;
   s.face = face;
-  for (const LinearStage& stage : face.stages) s.bias.push_back(stage.regression.bias().transpose());
+  for (const LinearStage& stage : face.stages) {
+    s.bias.push_back(stage.regression.bias().transpose());
+    s.refinement_bias.push_back(stage.has_refinement() ? stage.refinement.bias().transpose() : Eigen::VectorXf());
+  }
   return s;
 }
 
@@ -100,24 +103,27 @@ int CpuBackend::sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scra
   return warp_sfi(layout, maps, grey_view(s.frame), scratch.sample, scratch.valid);
 }
 
-void CpuBackend::solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
+void CpuBackend::solve_one(const Stream& s, StageModel which, const PatchMaps& maps, Scratch& scratch,
                            Eigen::VectorXf& delta) const {
-  const LinearStage& stage = s.face.stages.at(stage_index);
+  const LinearStage& stage = s.face.stages.at(which.stage);
+  if (which.refinement && !stage.has_refinement())
+    throw std::invalid_argument("stage " + std::to_string(which.stage) + " of this stream has no refinement");
   const SfiLayout& layout = (*layouts_)[stage.sfi];
   const std::vector<float>& reference = s.face.reference[static_cast<int>(stage.sfi)];
-  const Eigen::MatrixXf& G = stage.regression.G;
+  const cca::RegressionModel& model = stage.model(which.refinement);
+  const Eigen::MatrixXf& G = model.G;
   if (simd_ && G.cols() <= kMaxFusedParams) {
     delta.resize(G.cols());
     warp_residual_times_g_avx2(layout, maps, grey_view(s.frame), reference, G,
                                std::span<float>(delta.data(), static_cast<std::size_t>(delta.size())));
-    delta += s.bias[static_cast<std::size_t>(stage_index)];
+    delta += (which.refinement ? s.refinement_bias : s.bias)[static_cast<std::size_t>(which.stage)];
     return;
   }
   const int n = layout.pixel_count();
   scratch.sample.resize(n);
   scratch.residual.resize(n);
   warp_residual(layout, maps, grey_view(s.frame), reference, scratch.sample, scratch.residual);
-  delta = stage.regression.predict(Eigen::Map<const Eigen::RowVectorXf>(scratch.residual.data(), n)).transpose();
+  delta = model.predict(Eigen::Map<const Eigen::RowVectorXf>(scratch.residual.data(), n)).transpose();
 }
 
 ResidualStats CpuBackend::stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const {
@@ -143,11 +149,11 @@ void CpuBackend::blend_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, 
     out[k] = scratch.valid[k] ? alpha * reference[k] + (1.0f - alpha) * scratch.sample[k] : reference[k];
 }
 
-void CpuBackend::solve(int stage_index, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+void CpuBackend::solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                        std::span<Eigen::VectorXf> deltas) {
   check_batch(streams.size(), maps.size(), deltas.size(), "solve");
   for_each_item(streams.size(), [&](std::size_t i, Scratch& scratch) {
-    solve_one(stream(streams[i]), stage_index, *maps[i], scratch, deltas[i]);
+    solve_one(stream(streams[i]), model, *maps[i], scratch, deltas[i]);
   });
 }
 
@@ -186,10 +192,9 @@ FrameResult CpuBackend::track_one(Stream& s, const FrameRequest& request, const 
   if (request.commit_reference && s.has_candidate) std::swap(s.face.reference, s.candidate);
   s.has_candidate = false;
   const FaceGeometry& geometry = *s.geometry;
-  const State b = iterate_frame(geometry, s.camera, *layouts_, s.face.stages, request.start, settings.iterations,
-                                settings.first_step, settings.step, scratch.maps,
-                                [&](int stage, const PatchMaps& maps) -> const Eigen::VectorXf& {
-                                  solve_one(s, stage, maps, scratch, scratch.delta);
+  const State b = iterate_frame(geometry, s.camera, *layouts_, s.face.stages, request.start, settings, scratch.maps,
+                                [&](StageModel model, const PatchMaps& maps) -> const Eigen::VectorXf& {
+                                  solve_one(s, model, maps, scratch, scratch.delta);
                                   return scratch.delta;
                                 });
   FrameResult result;

@@ -31,7 +31,7 @@ class CpuBackend final : public TrackingBackend {
   int add_stream(const TrainedFace& face) override;
   void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
-  void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+  void solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
              std::span<Eigen::VectorXf> deltas) override;
   void residual_stats(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                       std::span<ResidualStats> stats) override;
@@ -48,6 +48,7 @@ class CpuBackend final : public TrackingBackend {
   struct Stream {
     TrainedFace face;
     std::vector<Eigen::VectorXf> bias;  // per stage: predict(r) = r·G + bias, added after the fused r·G
+    std::vector<Eigen::VectorXf> refinement_bias;  // the same for the refinements (empty: none)
     cv::Mat frame;
     std::optional<FaceGeometry> geometry;  // for the whole-frame path
     Camera camera;
@@ -72,7 +73,7 @@ class CpuBackend final : public TrackingBackend {
   void check_uses(const Stream& s, SfiKind sfi) const;
   // Samples `sfi` of stream s at `maps` into scratch.sample / scratch.valid.
   int sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
-  void solve_one(const Stream& s, int stage_index, const PatchMaps& maps, Scratch& scratch,
+  void solve_one(const Stream& s, StageModel model, const PatchMaps& maps, Scratch& scratch,
                  Eigen::VectorXf& delta) const;
   ResidualStats stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const;
   // out ← α·reference + (1−α)·W(maps, frame) at the valid pixels, reference

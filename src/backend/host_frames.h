@@ -45,21 +45,23 @@ class HostFrameBuffers {
 };
 
 // Every iteration of every stage from `start`: the patch maps of the stage's
-// SFI at b, Δb = solve(stage index, maps) (the stage's entries, in order),
+// SFI at b, Δb = solve(StageModel, maps) (the stage's entries, in order;
+// its refinement's from settings.refine_from on, where it has one),
 // b ← clamp_animation(b − s·Δb) with s = first_step at the stage's first
 // iteration and `step` after it (BatchSettings). Returns the final b (possibly
 // not usable).
 template <typename Solve>
 State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const SfiLayouts& layouts,
-                    const std::vector<LinearStage>& stages, const State& start, int iterations, float first_step,
-                    float step, PatchMaps& maps, Solve&& solve) {
+                    const std::vector<LinearStage>& stages, const State& start, const BatchSettings& settings,
+                    PatchMaps& maps, Solve&& solve) {
   State b = start;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const LinearStage& stage = stages[k];
-    for (int it = 0; it < iterations; ++it) {
+    for (int it = 0; it < settings.iterations; ++it) {
       patch_maps_at(geometry, camera, b, layouts[stage.sfi], maps);
-      const Eigen::VectorXf& delta = solve(static_cast<int>(k), static_cast<const PatchMaps&>(maps));
-      const float s = it == 0 ? first_step : step;
+      const StageModel model(static_cast<int>(k), stage.has_refinement() && it >= settings.refine_from);
+      const Eigen::VectorXf& delta = solve(model, static_cast<const PatchMaps&>(maps));
+      const float s = it == 0 ? settings.first_step : settings.step;
       for (std::size_t p = 0; p < stage.params.size(); ++p)
         b[stage.params[p]] -= s * delta[static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);

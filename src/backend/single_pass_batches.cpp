@@ -61,11 +61,10 @@ void SinglePassBatches::submit(std::span<const FrameRequest> batch, const BatchS
     const std::vector<int> one = {r.stream};
     PatchMaps maps;
     std::vector<Eigen::VectorXf> delta(1);
-    const State b = iterate_frame(*st.geometry, st.camera, *layouts_, trained(r.stream).stages, r.start,
-                                  settings.iterations, settings.first_step, settings.step, maps,
-                                  [&](int stage, const PatchMaps& at) -> const Eigen::VectorXf& {
+    const State b = iterate_frame(*st.geometry, st.camera, *layouts_, trained(r.stream).stages, r.start, settings,
+                                  maps, [&](StageModel model, const PatchMaps& at) -> const Eigen::VectorXf& {
                                     const PatchMaps* pointer = &at;
-                                    solve(stage, one, {&pointer, 1}, delta);
+                                    solve(model, one, {&pointer, 1}, delta);
                                     return delta[0];
                                   });
     FrameResult& out = results_[i];

@@ -56,6 +56,17 @@ struct BatchSettings {
   // ones (TrackerOptions::first_step, step).
   float first_step = 1.0f;
   float step = 1.0f;
+  // A stage's iterations from this one on use its refinement's G, where it
+  // has one (TrackerOptions::refinement).
+  int refine_from = RefinementOptions{}.from_iteration;
+};
+
+// One of a stage's models: its G, or its refinement's (LinearStage).
+struct StageModel {
+  // A stage index alone names the stage's G.
+  StageModel(int stage_index, bool refine = false) : stage(stage_index), refinement(refine) {}  // NOLINT
+  int stage;
+  bool refinement;
 };
 
 class TrackingBackend {
@@ -92,9 +103,10 @@ class TrackingBackend {
   // until the next set_frame for that stream.
   virtual void set_frame(int stream, const cv::Mat& grey) = 0;
 
-  // For each i: deltas[i] = (W(maps[i], frame) − x_ref)·G of `stage` for
-  // stream streams[i] (deltas[i] has that stage's parameter count).
-  virtual void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+  // For each i: deltas[i] = (W(maps[i], frame) − x_ref)·G + bias of the
+  // stage's model for stream streams[i] (deltas[i] has the stage's parameter
+  // count). Throws std::invalid_argument for a refinement the stream lacks.
+  virtual void solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                      std::span<Eigen::VectorXf> deltas) = 0;
   // Residual statistics of SFI `sfi` at maps[i] for each stream.
   virtual void residual_stats(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,

@@ -238,10 +238,14 @@ void MultiTracker::submit(std::span<const StreamFrame> frames) {
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Stream& st = streams_[static_cast<std::size_t>(frames[i].stream)];
     requests_[i].stream = st.backend_index;
-    requests_[i].start = st.state;
+    // Where the last frames were lost or relocated, st.motion is zero.
+    requests_[i].start = st.lost_run == 0 && !relocated_[i]
+                             ? State(st.state + options_.motion_prediction * st.motion)
+                             : st.state;
     requests_[i].commit_reference = st.trusted;
   }
-  backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step});
+  const int refine_from = options_.refinement.enabled() ? options_.refinement.from_iteration : options_.iterations;
+  backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step, refine_from});
   pending_ = true;
 }
 
@@ -258,15 +262,21 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     const int s = pending_frames_[i].stream;
     Stream& st = streams_[static_cast<std::size_t>(s)];
     start[i] = requests_[i].start;
+    const State before = st.state;  // the start without the motion prediction
     TrackedFrame& t = out[i];
     t.state = st.state = results[i].state;
-    // A numeric fault: the stream restarts where this frame started.
-    if (!is_usable(st.state)) st.state = start[i];
+    // A numeric fault: the stream restarts where the last frame left it.
+    if (!is_usable(st.state)) st.state = before;
     const SfiMatch m = match_of(results[i].stats, pixels);
     t.valid_fraction = m.valid_fraction;
     t.normalized_residual = m.normalized_residual;
     match_regions(results[i].stats, options_.regions, t);
     judge(s, t, relocated_[i]);
+    const bool in_place = t.success && !relocated_[i];
+    st.motion.setZero();
+    if (in_place && st.tracked_in_place)
+      st.motion.head<kPoseSize>() = st.state.head<kPoseSize>() - before.head<kPoseSize>();
+    st.tracked_in_place = in_place;
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
     st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
@@ -362,6 +372,8 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
     st.state = st.last_good = start[i];
     st.lost_run = st.mismatched_run = 0;
     st.trusted = false;  // the new reference is this frame's own
+    st.motion.setZero();
+    st.tracked_in_place = false;
     ++st.retrains;
     out[i].retrained = true;
   }

@@ -126,6 +126,10 @@ class MultiTracker {
     cv::Size frame_size;
     float rest_depth;         // tz it was trained at
     State last_good;          // state of the last trusted frame
+    // The pose's change over the last frame, for TrackerOptions::motion_prediction:
+    // zero unless that frame and the one before were tracked in place.
+    State motion = State::Zero();
+    bool tracked_in_place = false;  // the last frame succeeded without a relocation
     int lost_run = 0;         // lost frames in a row
     bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match

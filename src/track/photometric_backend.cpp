@@ -61,15 +61,17 @@ const std::vector<float>& PhotometricCpuBackend::residual(const Stream& s, SfiKi
   return residual_;
 }
 
-void PhotometricCpuBackend::solve(int stage_index, std::span<const int> streams, std::span<const PatchMaps* const> maps,
-                                  std::span<Eigen::VectorXf> deltas) {
+void PhotometricCpuBackend::solve(StageModel model, std::span<const int> streams,
+                                  std::span<const PatchMaps* const> maps, std::span<Eigen::VectorXf> deltas) {
   check_batch(streams.size(), maps.size(), deltas.size(), "solve");
   for (std::size_t i = 0; i < streams.size(); ++i) {
     const Stream& s = stream(streams[i]);
-    const LinearStage& stage = s.face.stages.at(static_cast<std::size_t>(stage_index));
+    const LinearStage& stage = s.face.stages.at(static_cast<std::size_t>(model.stage));
+    if (model.refinement && !stage.has_refinement())
+      throw std::invalid_argument("stage " + std::to_string(model.stage) + " of this stream has no refinement");
     const std::vector<float>& r = residual(s, stage.sfi, *maps[i], options_.solve);
-    deltas[i] = stage.regression.predict(Eigen::Map<const Eigen::RowVectorXf>(r.data(), static_cast<Eigen::Index>(r.size())))
-                    .transpose();
+    const Eigen::Map<const Eigen::RowVectorXf> row(r.data(), static_cast<Eigen::Index>(r.size()));
+    deltas[i] = stage.model(model.refinement).predict(row).transpose();
   }
 }
 

@@ -29,6 +29,14 @@ struct PerturbationScale {
   float animation[kAnimationSize] = {0.5f, 0.6f, 0.5f, 0.5f, 0.5f, 0.5f, 0.9f, 0.04f, 0.04f};
 };
 
+// Every range of `s` times `factor`.
+inline PerturbationScale scaled(PerturbationScale s, float factor) {
+  s.rotation_deg *= factor;
+  s.translation_face_widths *= factor;
+  for (float& a : s.animation) a *= factor;
+  return s;
+}
+
 // A state the tracker can pose: finite, with the face in front of the camera.
 // A numeric fault otherwise (track/loss_check.h).
 inline bool is_usable(const State& b) { return b.allFinite() && b[kTz] > 0.0f; }

@@ -22,9 +22,10 @@ struct LossLimits {
 // face") has the figures the defaults come from.
 struct RegionLossOptions {
   bool enabled = true;             // false: the regions are not judged (only the global residual)
-  // Below it a region mismatches: covered regions fell to −0.1–0.45, lit ones
-  // kept ≥ 0.45 (the darker side of a ±40% side light with σ = 4 noise).
-  float min_correlation = 0.4f;
+  // Below it a region mismatches: covered regions fell to −0.1–0.5, lit ones
+  // kept ≥ 0.7 with damped steps and the refinement (≥ 0.45 with full
+  // steps, which lit frames shake; docs/TRACKING.md, "Refinement").
+  float min_correlation = 0.5f;
   // x_ref follows the frame (eq. 11) only where every judged region correlates
   // at least this: an occluder creeping in must not be learned before it is
   // large enough to mark the frame lost.
@@ -55,27 +56,40 @@ struct RecoveryOptions {
   float retrain_residual = 1.0f;
 };
 
+// A second G per stage, trained like the first on the same states but with
+// the stage's own perturbations `scale` times as large, which the stage's
+// iterations from `from_iteration` on use. The first G is fitted over the
+// whole training range, where residuals saturate, so near the answer it
+// overshoots; the refinement's gain there is near 1. With it the mean error
+// of the synthetic suites drops by a third to a half (docs/TRACKING.md,
+// "Refinement"); training takes twice as long.
+struct RefinementOptions {
+  float scale = 0.15f;     // 0: no refinement (one G per stage, as the paper)
+  int from_iteration = 2;  // a stage's iterations 0 .. from_iteration − 1 use the first G
+  bool enabled() const { return scale > 0.0f; }
+};
+
 struct TrackerOptions {
   int variant = 3;        // paper section 4; 3 SFIs is the most precise
   int iterations = 5;     // eq. 10 iterations per stage and frame (paper: 5)
   float alpha = 0.99f;    // reference update x_ref ← α·x_ref + (1−α)·x̂ (eq. 11)
   // Fractions of the regression's Δb taken at each stage's first iteration
-  // and at the later ones (eq. 10 takes all of it: 1 and 1, the default).
-  // G is fitted over the whole ±20° training range, where residuals
-  // saturate, so near the answer its local gain JᵀG on a moving face reaches
-  // 2–4 (measured along sequences): full steps overshoot there, the
-  // iterations oscillate, and float rounding grows into tracks of two
-  // backends 15–20% of the face width apart at ±35° yaw. Steps of 0.4 keep
-  // gains below 5 contracting (|1 − 0.4·g| < 1) and the two tracks within
-  // 1e-3 (0.3 on a held-out ±35° sequence, whose gains beyond the training's
-  // ±20° exceed 5) and track better on the lighting and photo-face suites, but
-  // converge slowly where the gain is small: the face lags fast motion
-  // (fixed by 8 iterations), and under fast light changes with the
-  // brightness rows the mouth units drifted in one test (not fixed), so
-  // damping is not the default yet. docs/TRACKING.md ("Conditioning") has
-  // the figures.
-  float first_step = 1.0f;
-  float step = 1.0f;
+  // and at the later ones (eq. 10 takes all of it: 1 and 1). G's local gain
+  // JᵀG on a moving face is 2–4 and beyond the training's ±20° of yaw above
+  // 5 (measured along sequences): full steps overshoot, the iterations
+  // oscillate, and float rounding grows into tracks of two backends 15–20%
+  // of the face width apart. Steps of 0.4 keep gains below 5 contracting
+  // (|1 − 0.4·g| < 1); the lag this leaves on fast motion is what
+  // motion_prediction and the refinement take back. docs/TRACKING.md
+  // ("Conditioning") has the figures.
+  float first_step = 0.4f;
+  float step = 0.4f;
+  // A second G per stage for the iterations near the answer (RefinementOptions).
+  RefinementOptions refinement;
+  // Each frame starts at the last state plus this fraction of the pose's
+  // change over the last frame (0: at the last state, as the paper), after
+  // two trusted frames in a row; damped steps otherwise lag a moving head.
+  float motion_prediction = 0.5f;
   unsigned seed = 1;      // training-grid combinations
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
   // Also train each stage on the other groups' states with a zero target, so

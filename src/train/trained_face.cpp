@@ -29,6 +29,11 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     StageTrainingSet set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options);
     LinearStage stage{spec.sfi, std::move(set.params), {}};
     stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
+    if (options.refinement.enabled()) {
+      set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
+                               options.refinement.scale);
+      stage.refinement = cca::fit_regression(set.inputs, set.outputs, options.regression);
+    }
     out.stages.push_back(std::move(stage));
   }
   out.training_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

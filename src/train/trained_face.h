@@ -17,11 +17,16 @@
 
 namespace face {
 
-// One trained stage: an SFI, the state entries it updates, and G.
+// One trained stage: an SFI, the state entries it updates, G, and the
+// refinement's G for the iterations near the answer (RefinementOptions;
+// empty without one).
 struct LinearStage {
   SfiKind sfi;
   std::vector<int> params;
   cca::RegressionModel regression;
+  cca::RegressionModel refinement;
+  bool has_refinement() const { return refinement.G.size() != 0; }
+  const cca::RegressionModel& model(bool refine) const { return refine ? refinement : regression; }
 };
 
 struct TrainedFace {

@@ -152,31 +152,38 @@ TEST_P(ShaderTest, WarpSamplesAndMasksMatchTheCpu) {
   }
 }
 
+// Both regressions of every stage: G and the refinement's, which the model
+// rows hold after G's (face_interface.h).
 TEST_P(ShaderTest, DeltasOfEveryStageMatchTheCpu) {
-  for (std::size_t k = 0; k < face_.stages.size(); ++k) {
+  for (std::size_t k = 0; k < face_.stages.size(); ++k)
+    for (bool refine : {false, true}) {
     const LinearStage& stage = face_.stages[k];
+    ASSERT_TRUE(stage.has_refinement());
+    const cca::RegressionModel& model = stage.model(refine);
+    const StageModel which(static_cast<int>(k), refine);
+    const std::string what = std::string(refine ? "refinement Δb" : "Δb") + " of stage " + std::to_string(k);
     const SfiLayout& layout = (*layouts_)[stage.sfi];
     const auto& m = maps(stage.sfi);
     std::vector<Eigen::VectorXf> want(streams_.size()), got(streams_.size());
-    cpu_.solve(static_cast<int>(k), streams_, m, want);
-    vulkan_->solve(static_cast<int>(k), streams_, m, got);
+    cpu_.solve(which, streams_, m, want);
+    vulkan_->solve(which, streams_, m, got);
     for (std::size_t s = 0; s < streams_.size(); ++s) {
       ASSERT_EQ(got[s].size(), want[s].size()) << repro("Δb size", int(s));
       std::vector<float> x(layout.pixel_count()), r(layout.pixel_count());
       warp_residual(layout, *m[s], grey_view(frames_[s]), face_.reference[static_cast<int>(stage.sfi)], x, r);
       const Eigen::Map<const Eigen::RowVectorXf> rv(r.data(), layout.pixel_count());
       // The CPU forms (r − r̄)·G + Δb̄: its rounding scales with Σ|r_i − r̄_i||G_ij| + |Δb̄_j|.
-      const Eigen::RowVectorXf scale = (rv - stage.regression.input_mean).cwiseAbs() * stage.regression.G.cwiseAbs() +
-                                       stage.regression.output_mean.cwiseAbs();
+      const Eigen::RowVectorXf scale =
+          (rv - model.input_mean).cwiseAbs() * model.G.cwiseAbs() + model.output_mean.cwiseAbs();
       double max_abs = 0, max_rel = 0;
       for (Eigen::Index j = 0; j < want[s].size(); ++j) {
         const double e = std::abs(double(got[s][j]) - want[s][j]);
         max_abs = std::max(max_abs, e);
         max_rel = std::max(max_rel, e / std::max<double>(scale[j], 1e-30));
       }
-      EXPECT_LE(max_abs, kDeltaAbs) << repro("Δb of stage " + std::to_string(k), int(s));
-      EXPECT_LE(max_rel, kDeltaRel) << repro("Δb of stage " + std::to_string(k), int(s));
-      std::printf("solve stage %zu stream %zu: max |Δ| %.3g, max rel %.3g (|Δb| up to %.3g)\n", k, s, max_abs,
+      EXPECT_LE(max_abs, kDeltaAbs) << repro(what, int(s));
+      EXPECT_LE(max_rel, kDeltaRel) << repro(what, int(s));
+      std::printf("solve %s stream %zu: max |Δ| %.3g, max rel %.3g (|Δb| up to %.3g)\n", what.c_str(), s, max_abs,
                   max_rel, double(want[s].cwiseAbs().maxCoeff()));
     }
   }

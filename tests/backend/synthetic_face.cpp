@@ -21,13 +21,16 @@ TrainedFace synthetic_face(int variant, const SfiLayouts& layouts, const FaceGeo
       stage.params.insert(stage.params.end(), p.begin(), p.end());
     }
     const int p = static_cast<int>(stage.params.size());
-    stage.regression.G.resize(n, p);
-    for (Eigen::Index j = 0; j < p; ++j)
-      for (Eigen::Index i = 0; i < n; ++i) stage.regression.G(i, j) = normal(rng) * 0.05f;
-    stage.regression.input_mean.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) stage.regression.input_mean[i] = 0.01f * normal(rng);
-    stage.regression.output_mean.resize(p);
-    for (Eigen::Index j = 0; j < p; ++j) stage.regression.output_mean[j] = 0.1f * normal(rng);
+    // The stage's G and a refinement as trained ones have (TrackerOptions::refinement).
+    for (cca::RegressionModel* model : {&stage.regression, &stage.refinement}) {
+      model->G.resize(n, p);
+      for (Eigen::Index j = 0; j < p; ++j)
+        for (Eigen::Index i = 0; i < n; ++i) model->G(i, j) = normal(rng) * 0.05f;
+      model->input_mean.resize(n);
+      for (Eigen::Index i = 0; i < n; ++i) model->input_mean[i] = 0.01f * normal(rng);
+      model->output_mean.resize(p);
+      for (Eigen::Index j = 0; j < p; ++j) model->output_mean[j] = 0.1f * normal(rng);
+    }
     face.stages.push_back(std::move(stage));
     auto& reference = face.reference[static_cast<int>(spec.sfi)];
     if (reference.empty()) {

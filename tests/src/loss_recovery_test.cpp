@@ -348,9 +348,9 @@ class FaultyBackend : public TrackingBackend {
   using TrackingBackend::add_stream;  // and with its geometry
   int add_stream(const TrainedFace& face) override { return cpu_.add_stream(face); }
   void set_frame(int stream, const cv::Mat& grey) override { cpu_.set_frame(stream, grey); }
-  void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+  void solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
              std::span<Eigen::VectorXf> deltas) override {
-    cpu_.solve(stage, streams, maps, deltas);
+    cpu_.solve(model, streams, maps, deltas);
     if (poison)
       for (auto& d : deltas) d.setConstant(NAN);
   }

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -58,11 +59,13 @@ std::string scientific(double value) {
   return out.str();
 }
 
-StageTrainingSet training_set(int stage, const TrackerOptions& options, TrainingWarp warp = TrainingWarp::kAuto) {
+StageTrainingSet training_set(int stage, const TrackerOptions& options, TrainingWarp warp = TrainingWarp::kAuto,
+                              float own_range = 1.0f) {
   const Face& f = rendered_face();
   const StageSpec spec = variant_stages(options.variant).at(stage);
   return stage_training_set(f.scene->geometry(), f.scene->camera(), f.b0, grey_view(f.grey), spec,
-                            (*f.layouts)[spec.sfi], f.trained.reference[static_cast<int>(spec.sfi)], options, warp);
+                            (*f.layouts)[spec.sfi], f.trained.reference[static_cast<int>(spec.sfi)], options, warp,
+                            own_range);
 }
 
 TEST(TrainingSet, RowsAreTheGroupsStatesStartingAtTheTrainingFrame) {
@@ -138,6 +141,34 @@ TEST(TrainedFace, DefaultSolverGivesTheSpectralG) {
     RecordProperty(stage_name + "_held_out_relative_db_difference", scientific(db_difference));
     RecordProperty(stage_name + "_held_out_error_spectral", scientific(error_exact));
     RecordProperty(stage_name + "_held_out_error_fast", scientific(error_fast));
+  }
+}
+
+// The refinement (TrackerOptions::refinement) against the stage's G on
+// held-out states (another seed's grid): near the answer, within the
+// refinement's own ranges, it predicts Δb better; over the whole training
+// range, where it was not trained, worse. Measured relative errors near the
+// answer, G against the refinement: 0.27 / 0.10 (pose), 1.92 / 0.45 (mouth),
+// 0.79 / 0.61 (eyes): G overshoots there (TrackerOptions::first_step).
+TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
+  const TrackerOptions options;
+  ASSERT_TRUE(options.refinement.enabled());
+  TrackerOptions held_out = options;
+  held_out.seed = 99;
+  for (int stage = 0; stage < 3; ++stage) {
+    SCOPED_TRACE(::testing::Message() << "stage " << stage);
+    const LinearStage& trained = rendered_face().trained.stages.at(static_cast<std::size_t>(stage));
+    ASSERT_TRUE(trained.has_refinement());
+    const StageTrainingSet near = training_set(stage, held_out, TrainingWarp::kAuto, options.refinement.scale);
+    const StageTrainingSet whole = training_set(stage, held_out);
+    const double g_near = cca::relative_prediction_error(trained.regression, near.inputs, near.outputs);
+    const double refined_near = cca::relative_prediction_error(trained.refinement, near.inputs, near.outputs);
+    const double g_whole = cca::relative_prediction_error(trained.regression, whole.inputs, whole.outputs);
+    const double refined_whole = cca::relative_prediction_error(trained.refinement, whole.inputs, whole.outputs);
+    std::printf("stage %d: near the answer G %.3f, refinement %.3f; whole range G %.3f, refinement %.3f\n", stage,
+                g_near, refined_near, g_whole, refined_whole);
+    EXPECT_LT(refined_near, 0.85 * g_near);  // measured: 0.37, 0.23, 0.77 of G's error
+    EXPECT_GT(refined_whole, g_whole);
   }
 }
 

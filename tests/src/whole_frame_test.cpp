@@ -39,7 +39,10 @@ struct Scene {
       starts.push_back(b);
       faces.push_back(testing::synthetic_face(variant, *layouts, geometry, camera, b, frame,
                                               static_cast<std::uint32_t>(s)));
-      for (LinearStage& stage : faces.back().stages) stage.regression.G *= 0.05f;
+      for (LinearStage& stage : faces.back().stages) {
+        stage.regression.G *= 0.05f;
+        stage.refinement.G *= 0.05f;
+      }
     }
   }
 };
@@ -56,7 +59,8 @@ FrameResult by_single_passes(CpuBackend& backend, const Scene& scene, int s, con
       patch_maps_at(scene.geometry, scene.camera, b, (*scene.layouts)[stage.sfi], maps);
       const PatchMaps* pointer = &maps;
       std::vector<Eigen::VectorXf> delta(1);
-      backend.solve(static_cast<int>(k), one, {&pointer, 1}, delta);
+      backend.solve(StageModel(static_cast<int>(k), stage.has_refinement() && it >= settings.refine_from), one,
+                    {&pointer, 1}, delta);
       const float step = it == 0 ? settings.first_step : settings.step;
       for (std::size_t p = 0; p < stage.params.size(); ++p)
         b[stage.params[p]] -= step * delta[0][static_cast<Eigen::Index>(p)];

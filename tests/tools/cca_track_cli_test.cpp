@@ -65,6 +65,8 @@ TEST_F(CcaTrackCli, BadInputFailsCleanly) {
       {video + init + out + " --backend metal", "not available"},
       {video + init + out + " --step 0", "step must be in (0, 1]"},
       {video + init + out + " --first-step 1.5", "first_step must be in (0, 1]"},
+      {video + init + out + " --refine-scale 1", "refinement.scale must be in [0, 1)"},
+      {video + init + out + " --predict -0.5", "motion_prediction must be in [0, 1]"},
   };
   const int before = file_count();
   for (const auto& c : cases) {

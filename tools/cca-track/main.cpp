@@ -224,8 +224,18 @@ int main(int argc, char** argv) {
                  "fraction of Δb applied at each stage's first iteration (eq. 10: 1)")
       ->capture_default_str();
   app.add_option("--step", args.tracker.step,
-                 "fraction of Δb applied at the later iterations (eq. 10: 1; 0.3 with --first-step 0.3 damps the "
-                 "overshoot, see docs/TRACKING.md, Conditioning)")
+                 "fraction of Δb applied at the later iterations (eq. 10: 1; damped steps keep the iterations from "
+                 "overshooting, see docs/TRACKING.md, Conditioning)")
+      ->capture_default_str();
+  app.add_option("--refine-scale", args.tracker.refinement.scale,
+                 "train a second G per stage on perturbations this fraction of the training ranges, for the "
+                 "iterations near the answer (0: one G, as the paper)")
+      ->capture_default_str();
+  app.add_option("--refine-from", args.tracker.refinement.from_iteration,
+                 "the first iteration of each stage that uses the refinement's G")
+      ->capture_default_str();
+  app.add_option("--predict", args.tracker.motion_prediction,
+                 "start each frame this fraction of the last frame's head motion ahead (0: at the last state)")
       ->capture_default_str();
   app.add_flag("--train-invariance,!--no-train-invariance", args.tracker.train_invariance,
                "train each stage to ignore the other stages' parameters (default on; off = the paper's training)");

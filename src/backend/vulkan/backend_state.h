@@ -26,6 +26,7 @@ struct PassRequest {
   std::span<const int> streams;
   std::span<const PatchMaps* const> maps;
   float alpha = 1.0f;      // kUpdateReference only
+  bool refinement = false; // kSolve only: the stage's refinement's G
 };
 
 // A slot's statistics record (face_interface.h, shaders::kStatsFloats floats) as ResidualStats.
@@ -81,6 +82,7 @@ struct BackendState {
     float alpha = -1;
     float first_step = -1;
     float step = -1;
+    int refine_from = -1;
     bool profiled = false;
     auto operator<=>(const Recording&) const = default;
   };

@@ -22,7 +22,7 @@ std::uint32_t sfi_bit(SfiKind sfi) { return 1u << static_cast<int>(sfi); }
 // A pass's push constants (slot count and α are filled in per recording).
 shaders::FacePush push_of(std::uint32_t blocks, std::uint32_t mode = 0, std::uint32_t pose_mask = 0,
                           std::uint32_t param_first = 0, std::uint32_t param_count = 0) {
-  return {0u, blocks, 0.0f, mode, pose_mask, param_first, param_count, 1.0f};
+  return {0u, blocks, 0.0f, mode, pose_mask, param_first, param_count, 1.0f, 0u};
 }
 
 std::vector<vkc::SpecConstant> directory_constants(const SfiDirectory& d) {
@@ -49,7 +49,7 @@ void BackendState::forget_candidate(int stream) {
 PipelineKey BackendState::batch_key(Kernel kernel, int stage, bool candidates) const {
   const StageShape& shape = streams.stages().at(stage);
   const SfiDirectory& dir = geometry.directory();
-  PipelineKey key{kernel, shape.pixels, shape.patches, shape.params};
+  PipelineKey key{kernel, shape.pixels, shape.patches, shape.params, shape.models};
   const bool deltas = kernel == Kernel::kSolve || kernel == Kernel::kStep;
   key.out_vec4 = deltas ? shape.out_vec4 : kernel == Kernel::kStats ? FACE_STATS_VEC4 : 1u;
   key.add_bias = kernel == Kernel::kSolve;
@@ -115,13 +115,18 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
   for (int stage = 0; stage <= last_stage; ++stage) {
     const StageShape& shape = stages[stage];
     for (int it = 0; it < r.iterations; ++it) {
-      pass(Kernel::kSolve, stage, push_of(blocks(stage)), blocks(stage), n);
+      // The refinement's G (and bias) from refine_from on; the step pass adds the bias when several blocks sum.
+      const std::uint32_t refinement = shape.models == 2 && it >= r.refine_from ? 1u : 0u;
+      shaders::FacePush solve = push_of(blocks(stage));
+      solve.refinement = refinement;
+      pass(Kernel::kSolve, stage, solve, blocks(stage), n);
       const bool last = stage == last_stage && it == r.iterations - 1;
       const SfiKind next = it + 1 < r.iterations ? shape.sfi : stages[std::min(stage + 1, last_stage)].sfi;
       const std::uint32_t mode = FACE_STEP_UPDATE | (last ? FACE_STEP_FINAL : 0u);
       shaders::FacePush push =
           push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params);
       push.step = it == 0 ? r.first_step : r.step;
+      push.refinement = refinement;
       pass(Kernel::kStep, stage, push, n, 1);
     }
   }
@@ -191,8 +196,8 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
     e.flags = q.commit_reference && has_candidate_[q.stream] ? FACE_BATCH_COMMIT : 0u;
   }
 
-  const Recording wanted{n, settings.iterations, settings.alpha, settings.first_step, settings.step,
-                         batch_profile.active()};
+  const Recording wanted{n,           settings.iterations,  settings.alpha,         settings.first_step,
+                         settings.step, settings.refine_from, batch_profile.active()};
   if (recording_stale(wanted)) {
     context.record_batch([&](vkc::CommandBuffer& cmd) { record_batch(cmd, wanted); });
     recorded_ = wanted;

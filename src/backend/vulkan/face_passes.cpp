@@ -94,13 +94,14 @@ const float* BackendState::run_pass(const PassRequest& r) {
 
   const vkc::DescriptorSet& set = sets.get(r.stage);
   const bool bias = r.kernel == Kernel::kSolve;
-  const PipelineKey key{r.kernel, shape.pixels, shape.patches, shape.params, out_vec4, bias, single_block};
+  const PipelineKey key{r.kernel, shape.pixels, shape.patches, shape.params, shape.models, out_vec4, bias,
+                        single_block};
   const vkc::ComputePipeline& pass = pipelines.get(key);
   const vkc::ComputePipeline* reduce =
-      sums && !single_block
-          ? &pipelines.get({Kernel::kReduce, shape.pixels, shape.patches, shape.params, out_vec4, bias, false})
-          : nullptr;
-  const shaders::FacePush push{slots, blocks, r.alpha, 0u, 0u, 0u, 0u, 1.0f};
+      sums && !single_block ? &pipelines.get({Kernel::kReduce, shape.pixels, shape.patches, shape.params, shape.models,
+                                              out_vec4, bias, false})
+                            : nullptr;
+  const shaders::FacePush push{slots, blocks, r.alpha, 0u, 0u, 0u, 0u, 1.0f, r.refinement ? 1u : 0u};
   const std::string& sfi = streams.layouts()[shape.sfi].name;
   // What a capture tool or a validation message shows for the dispatch.
   const std::string region = " · stage " + std::to_string(r.stage) + " (" + sfi + ") · " + std::to_string(slots) +

@@ -44,6 +44,7 @@ const vkc::ComputePipeline& FacePipelines::get(const PipelineKey& key) {
       vkc::SpecConstant::u32(FACE_SPEC_PIXEL_COUNT, key.pixel_count),
       vkc::SpecConstant::u32(FACE_SPEC_PATCH_COUNT, key.patch_count),
       vkc::SpecConstant::u32(FACE_SPEC_PARAM_COUNT, key.param_count),
+      vkc::SpecConstant::u32(FACE_SPEC_MODELS, key.models),
       vkc::SpecConstant::u32(FACE_SPEC_OUT_VEC4, key.out_vec4),
       vkc::SpecConstant::u32(FACE_SPEC_FRAME_LAYOUT,
                              frame_layout_ == FrameLayout::kQuads   ? FACE_FRAMES_QUADS

@@ -27,6 +27,7 @@ struct PipelineKey {
   std::uint32_t pixel_count = 1;
   std::uint32_t patch_count = 1;
   std::uint32_t param_count = 1;
+  std::uint32_t models = 1;  // regressions in the stage's model rows (FACE_SPEC_MODELS)
   std::uint32_t out_vec4 = 1;
   bool add_bias = false;
   bool single_block = false;

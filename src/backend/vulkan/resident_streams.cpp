@@ -12,11 +12,15 @@ namespace {
 constexpr VkDeviceSize kTexel = 4 * sizeof(float);
 
 // The stage's model rows for one stream, as FACE_BINDING_MODEL holds them.
-std::vector<float> model_rows(const StageShape& shape, const Eigen::MatrixXf& g, const std::vector<float>& reference) {
+std::vector<float> model_rows(const StageShape& shape, const LinearStage& stage, const std::vector<float>& reference) {
   const std::size_t stride = 4 * shape.texels;
   std::vector<float> out(shape.pixels * stride, 0.0f);
-  for (Eigen::Index j = 0; j < g.cols(); ++j)
-    for (Eigen::Index i = 0; i < g.rows(); ++i) out[i * stride + j] = g(i, j);
+  for (std::uint32_t m = 0; m < shape.models; ++m) {
+    const Eigen::MatrixXf& g = stage.model(m == 1).G;
+    const std::size_t first = 4 * m * shaders::g_texels(shape.params);
+    for (Eigen::Index j = 0; j < g.cols(); ++j)
+      for (Eigen::Index i = 0; i < g.rows(); ++i) out[i * stride + first + j] = g(i, j);
+  }
   for (std::uint32_t i = 0; i < shape.pixels; ++i) out[i * stride + stride - 1] = reference[i];
   return out;
 }
@@ -86,7 +90,8 @@ void ResidentStreams::define_stages(const TrainedFace& face) {
     for (std::size_t k = 1; k < stage.params.size(); ++k)
       if (stage.params[k] != stage.params[0] + static_cast<int>(k))
         throw std::invalid_argument("the Vulkan backend needs each stage's state entries to be contiguous");
-    const StageShape shape{stage.sfi, params, shaders::model_texels(params), (params + 3) / 4,
+    const std::uint32_t models = stage.has_refinement() ? 2 : 1;
+    const StageShape shape{stage.sfi, params, models, shaders::model_texels(params, models), (params + 3) / 4,
                            static_cast<std::uint32_t>(layout.pixel_count()),
                            static_cast<std::uint32_t>(layout.patches.size()),
                            static_cast<std::uint32_t>(stage.params[0])};
@@ -114,6 +119,12 @@ void ResidentStreams::check_matches(const TrainedFace& face) const {
       fail("stage " + std::to_string(k) + " differs");
     if (stage.regression.G.rows() != shape.pixels || stage.regression.G.cols() != shape.params)
       fail("G of stage " + std::to_string(k) + " has the wrong size");
+    if (stage.has_refinement() != (shape.models == 2))
+      fail("stage " + std::to_string(k) + (shape.models == 2 ? " lacks" : " has") +
+           " a refinement (TrackerOptions::refinement), unlike the first stream's");
+    if (stage.has_refinement() &&
+        (stage.refinement.G.rows() != shape.pixels || stage.refinement.G.cols() != shape.params))
+      fail("the refinement's G of stage " + std::to_string(k) + " has the wrong size");
     if (face.reference[static_cast<int>(shape.sfi)].size() != shape.pixels)
       fail("x_ref of " + (*layouts_)[shape.sfi].name + " has the wrong size");
   }
@@ -143,15 +154,19 @@ void ResidentStreams::upload(int stream, const TrainedFace& face, bool grow) {
   for (std::size_t k = 0; k < stages_.size(); ++k) {
     const StageShape& shape = stages_[k];
     const VkDeviceSize model_bytes = VkDeviceSize(shape.pixels) * shape.texels * kTexel;
-    const VkDeviceSize bias_bytes = VkDeviceSize(shape.out_vec4) * kTexel;
+    const VkDeviceSize bias_bytes = VkDeviceSize(shape.models) * shape.out_vec4 * kTexel;
     if (grow) {
       model_[k].reserve(context_, (s + 1) * model_bytes, true);
       bias_[k].reserve(context_, (s + 1) * bias_bytes, true);
       candidate_[k].reserve(context_, (s + 1) * shape.pixels * sizeof(float), true);
     }
-    rows.push_back(model_rows(shape, face.stages[k].regression.G, face.reference[static_cast<int>(shape.sfi)]));
+    rows.push_back(model_rows(shape, face.stages[k], face.reference[static_cast<int>(shape.sfi)]));
     uploads.push_back({&model_[k].buffer(), s * model_bytes, bytes_of(rows.back())});
     biases.push_back(padded_bias(shape, face.stages[k].regression));
+    if (shape.models == 2) {
+      const std::vector<float> refinement = padded_bias(shape, face.stages[k].refinement);
+      biases.back().insert(biases.back().end(), refinement.begin(), refinement.end());
+    }
     uploads.push_back({&bias_[k].buffer(), s * bias_bytes, bytes_of(biases.back())});
   }
   context_.upload(uploads);
@@ -184,7 +199,8 @@ std::vector<float> ResidentStreams::download_reference(int stream, SfiKind sfi) 
 std::uint64_t ResidentStreams::bytes_per_stream() const {
   std::uint64_t bytes = 0;
   for (const StageShape& shape : stages_)
-    bytes += (std::uint64_t(shape.pixels) * shape.texels + shape.out_vec4) * kTexel + shape.pixels * sizeof(float);
+    bytes += (std::uint64_t(shape.pixels) * shape.texels + shape.models * shape.out_vec4) * kTexel +
+             shape.pixels * sizeof(float);
   return bytes;
 }
 

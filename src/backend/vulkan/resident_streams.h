@@ -1,7 +1,7 @@
 #pragma once
-// What stays on the device: per stage and stream its model rows (G and
-// x_ref interleaved per pixel, so that they come in the same fetches; see
-// FACE_BINDING_MODEL) and its bias; per SFI the pixel words shared by all
+// What stays on the device: per stage and stream its model rows (G, the
+// refinement's G and x_ref interleaved per pixel, so that they come in the
+// same fetches; see FACE_BINDING_MODEL) and its biases; per SFI the pixel words shared by all
 // streams. Streams are stored one after another in growable device-local
 // buffers, so stream s of a stage starts at texel s · pixels · texels.
 
@@ -18,7 +18,8 @@ namespace face::vulkan {
 struct StageShape {
   SfiKind sfi;
   std::uint32_t params = 0;
-  std::uint32_t texels = 0;    // model texels per pixel: shaders::model_texels(params)
+  std::uint32_t models = 1;    // 2: G and its refinement's (LinearStage::refinement)
+  std::uint32_t texels = 0;    // model texels per pixel: shaders::model_texels(params, models)
   std::uint32_t out_vec4 = 0;  // ceil(params / 4): vec4 results per slot
   std::uint32_t pixels = 0;
   std::uint32_t patches = 0;
@@ -43,6 +44,7 @@ class ResidentStreams {
 
   const GrowableBuffer& pixels(SfiKind sfi) const { return pixels_[static_cast<int>(sfi)]; }
   const GrowableBuffer& model(int stage) const { return model_.at(stage); }
+  // The stage's biases: per stream out_vec4 texels, the refinement's (if any) right after G's.
   const GrowableBuffer& bias(int stage) const { return bias_.at(stage); }
   // The stage's candidate references of a batch (FACE_BINDING_CANDIDATE).
   const GrowableBuffer& candidate(int stage) const { return candidate_.at(stage); }

@@ -136,11 +136,14 @@ std::span<const FrameResult> VulkanBackend::collect() { return state_->collect_b
 
 std::uint64_t VulkanBackend::submit_count() const { return state_->context.submit_count(); }
 
-void VulkanBackend::solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+void VulkanBackend::solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                           std::span<Eigen::VectorXf> deltas) {
   if (deltas.size() != streams.size()) throw std::invalid_argument("solve: one delta per stream");
-  const vulkan::StageShape& shape = state_->streams.stages().at(stage);
-  const float* out = state_->run_pass({Kernel::kSolve, stage, streams, maps});
+  const vulkan::StageShape& shape = state_->streams.stages().at(model.stage);
+  if (model.refinement && shape.models != 2)
+    throw std::invalid_argument("stage " + std::to_string(model.stage) +
+                                " of this backend's streams has no refinement");
+  const float* out = state_->run_pass({Kernel::kSolve, model.stage, streams, maps, 1.0f, model.refinement});
   const std::size_t stride = 4 * shape.out_vec4;
   for (std::size_t i = 0; i < streams.size(); ++i)
     deltas[i] = Eigen::Map<const Eigen::VectorXf>(out + i * stride, shape.params);

@@ -48,7 +48,7 @@ class VulkanBackend final : public TrackingBackend {
   int add_stream(const TrainedFace& face) override;
   void replace_stream(int stream, const TrainedFace& face) override;
   void set_frame(int stream, const cv::Mat& grey) override;
-  void solve(int stage, std::span<const int> streams, std::span<const PatchMaps* const> maps,
+  void solve(StageModel model, std::span<const int> streams, std::span<const PatchMaps* const> maps,
              std::span<Eigen::VectorXf> deltas) override;
   void residual_stats(SfiKind sfi, std::span<const int> streams, std::span<const PatchMaps* const> maps,
                       std::span<ResidualStats> stats) override;
