@@ -67,6 +67,7 @@ TEST_F(CcaTrackCli, BadInputFailsCleanly) {
       {video + init + out + " --first-step 1.5", "first_step must be in (0, 1]"},
       {video + init + out + " --refine-scale 1", "refinement.scale must be in [0, 1)"},
       {video + init + out + " --predict -0.5", "motion_prediction must be in [0, 1]"},
+      {video + init + out + " --region-correlation 1", "regions.min_correlation must be in (-1, 1)"},
   };
   const int before = file_count();
   for (const auto& c : cases) {

@@ -108,6 +108,7 @@ nlohmann::json to_json(const BenchResult& r, const Arguments& args) {
           {"lost_fraction", r.lost_fraction},
           {"variant", args.settings.tracker.variant},
           {"iterations", args.settings.tracker.iterations},
+          {"refine_scale", args.settings.tracker.refinement.scale},
           {"device", r.device},
           {"lp_num_threads", lp_threads()}};
 }
@@ -242,6 +243,9 @@ int main(int argc, char** argv) {
   app.add_option("--variant", args.settings.tracker.variant, "1, 2 or 3 SFIs")->capture_default_str()
       ->check(CLI::IsMember({1, 2, 3}));
   app.add_option("--iterations", args.settings.tracker.iterations, "iterations per stage and frame")->capture_default_str();
+  app.add_option("--refine-scale", args.settings.tracker.refinement.scale,
+                 "the refinement's training ranges over the stage's (0: one G per stage)")
+      ->capture_default_str();
   app.add_option("--threads", args.cpu_threads,
                  "CPU backend: worker threads per call, a list to compare (0: one per core, 1: no pool)")
       ->delimiter(',')->capture_default_str()->check(CLI::Range(0, 256));

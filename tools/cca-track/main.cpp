@@ -234,6 +234,9 @@ int main(int argc, char** argv) {
   app.add_option("--refine-from", args.tracker.refinement.from_iteration,
                  "the first iteration of each stage that uses the refinement's G")
       ->capture_default_str();
+  app.add_option("--region-correlation", args.tracker.regions.min_correlation,
+                 "loss test: a frame is lost when a region of SFI_1 correlates less than this with its reference")
+      ->capture_default_str();
   app.add_option("--predict", args.tracker.motion_prediction,
                  "start each frame this fraction of the last frame's head motion ahead (0: at the last state)")
       ->capture_default_str();
