@@ -231,6 +231,9 @@ struct VideoArguments {
   bool relocate = true;
   int variant = 3, iterations = 5;
   float alpha = 0.99f, first_step = cca_tracker::Options{}.first_step, step = cca_tracker::Options{}.step;
+  float refine_scale = cca_tracker::Options{}.refine_scale;
+  int refine_from = cca_tracker::Options{}.refine_from;
+  float motion_prediction = cca_tracker::Options{}.motion_prediction;
   bool train_invariance = true;
   cca_tracker::VideoOptions video;
 };
@@ -244,7 +247,8 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
   const cca_tracker::Options options =
       with_log({.backend = a.backend, .device = a.device, .detector = a.detector, .relocate = a.relocate,
                 .variant = a.variant, .iterations = a.iterations, .alpha = a.alpha, .first_step = a.first_step,
-                .step = a.step, .train_invariance = a.train_invariance, .log = nullptr},
+                .step = a.step, .refine_scale = a.refine_scale, .refine_from = a.refine_from,
+                .motion_prediction = a.motion_prediction, .train_invariance = a.train_invariance, .log = nullptr},
                log);
   py::gil_scoped_release unlocked;
   return cca_tracker::track_video(video, start, loaded, options, a.video);
@@ -252,10 +256,11 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
 
 VideoArguments video_arguments(const std::string& backend, const std::string& device, const std::string& detector,
                                bool relocate, int max_frames, int variant, int iterations, float alpha,
-                               float first_step, float step, bool train_invariance, int max_faces, int detect_every,
+                               float first_step, float step, float refine_scale, int refine_from,
+                               float motion_prediction, bool train_invariance, int max_faces, int detect_every,
                                int forget_after, int init_frames) {
-  VideoArguments a{backend, device, detector, relocate, variant, iterations,
-                   alpha, first_step, step, train_invariance, {}};
+  VideoArguments a{backend,    device,       detector,    relocate,          variant,          iterations, alpha,
+                   first_step, step,         refine_scale, refine_from,      motion_prediction, train_invariance, {}};
   a.video.max_frames = max_frames;
   a.video.max_faces = max_faces;
   a.video.detect_every = detect_every;
@@ -267,11 +272,13 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
 // The keyword arguments of track_video and track_video_csv after the video, init, backend and model.
 #define CCA_VIDEO_PARAMETERS                                                                                       \
   const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
-      int iterations, float alpha, float first_step, float step, bool train_invariance, int max_faces,             \
-      int detect_every, int forget_after, int init_frames, const py::object &log
+      int iterations, float alpha, float first_step, float step, float refine_scale, int refine_from,              \
+      float motion_prediction, bool train_invariance, int max_faces, int detect_every, int forget_after,           \
+      int init_frames, const py::object &log
 #define CCA_VIDEO_ARGUMENTS                                                                                        \
   video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,  \
-                  train_invariance, max_faces, detect_every, forget_after, init_frames)
+                  refine_scale, refine_from, motion_prediction, train_invariance, max_faces, detect_every,          \
+                  forget_after, init_frames)
 
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
                   CCA_VIDEO_PARAMETERS) {
@@ -380,22 +387,27 @@ PYBIND11_MODULE(_core, m) {
                         "(H x W uint8 grey, or H x W x 3 BGR) decoded by any means.")
       .def(py::init([](const py::object& model, const std::string& backend, const std::string& device,
                        const std::string& detector, bool relocate, int variant, int iterations, float alpha,
-                       float first_step, float step, bool train_invariance, const py::object& log) {
+                       float first_step, float step, float refine_scale, int refine_from, float motion_prediction,
+                       bool train_invariance, const py::object& log) {
              return std::make_unique<PyTracker>(
                  model, with_log({.backend = backend, .device = device, .detector = detector, .relocate = relocate,
                                   .variant = variant, .iterations = iterations, .alpha = alpha,
-                                  .first_step = first_step, .step = step, .train_invariance = train_invariance,
-                                  .log = nullptr},
+                                  .first_step = first_step, .step = step, .refine_scale = refine_scale,
+                                  .refine_from = refine_from, .motion_prediction = motion_prediction,
+                                  .train_invariance = train_invariance, .log = nullptr},
                                  log));
            }),
            "model"_a = py::none(), "backend"_a = "auto", "device"_a = "", "detector"_a = "auto", "relocate"_a = true,
            "variant"_a = 3, "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,
-           "step"_a = cca_tracker::Options{}.step,
-           "train_invariance"_a = true, "log"_a = py::none(),
+           "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,
+           "refine_from"_a = cca_tracker::Options{}.refine_from,
+           "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,
+           "log"_a = py::none(),
            "backend: cpu, vulkan or auto; device: Vulkan device index or name part; detector: auto, dlib or haar "
            "(for init='auto' and for finding a lost face when relocate); first_step, step: the fraction of each update "
-           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); log: a "
-           "callable for one-line "
+           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); refine_scale, "
+           "refine_from: the second regression per stage near the answer (0: none); motion_prediction: the fraction "
+           "of the last frame's head motion each frame starts ahead; log: a callable for one-line "
            "notes.")
       .def("add_stream", &PyTracker::add_stream, "first_frame"_a, "init"_a = "auto",
            "Trains a new stream on its first frame; init: 'auto', an INIT.json path or its content as a dict. "
@@ -428,7 +440,9 @@ PYBIND11_MODULE(_core, m) {
 #define CCA_VIDEO_KEYWORDS                                                                                          \
   py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0, "variant"_a = 3,  \
       "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                  \
-      "step"_a = cca_tracker::Options{}.step, "train_invariance"_a = true,                                          \
+      "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,              \
+      "refine_from"_a = cca_tracker::Options{}.refine_from,                                                        \
+      "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,              \
       "max_faces"_a = video.max_faces,                                                                              \
       "detect_every"_a = video.detect_every, "forget_after"_a = video.forget_after,                                 \
       "init_frames"_a = video.init_frames, "log"_a = py::none()

@@ -124,6 +124,14 @@ def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
     got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
                                       first_step=0.3, step=0.3)
     assert got.text == damped.read_bytes() != out.read_bytes()
+    # So do the refinement and the motion prediction (--refine-scale, --refine-from, --predict).
+    paper = tmp_path / "paper.csv"
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),
+                    "--out", str(paper), "--backend", "cpu", "--frames", "5", "--refine-scale", "0.3",
+                    "--refine-from", "1", "--predict", "0"], check=True, capture_output=True)
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
+                                      refine_scale=0.3, refine_from=1, motion_prediction=0)
+    assert got.text == paper.read_bytes() != out.read_bytes()
 
 
 def cca_track_csv(video, out, *flags):
