@@ -23,8 +23,9 @@ struct LossLimits {
 struct RegionLossOptions {
   bool enabled = true;             // false: the regions are not judged (only the global residual)
   // Below it a region mismatches: covered regions fell to −0.1–0.5, lit ones
-  // kept ≥ 0.7 with damped steps and the refinement (≥ 0.45 with full
-  // steps, which lit frames shake; docs/TRACKING.md, "Refinement").
+  // kept ≥ 0.77 in LossRecovery's lit-occluder test with damped steps and
+  // the refinement (≥ 0.45 with full steps, whose oscillation lit frames
+  // shake: 0.4 then; docs/TRACKING.md, "Refinement").
   float min_correlation = 0.5f;
   // x_ref follows the frame (eq. 11) only where every judged region correlates
   // at least this: an occluder creeping in must not be learned before it is
@@ -62,7 +63,7 @@ struct RecoveryOptions {
 // whole training range, where residuals saturate, so near the answer it
 // overshoots; the refinement's gain there is near 1. With it the mean error
 // of the synthetic suites drops by a third to a half (docs/TRACKING.md,
-// "Refinement"); training takes twice as long.
+// "Refinement"); training takes 1.9× as long.
 struct RefinementOptions {
   float scale = 0.15f;     // 0: no refinement (one G per stage, as the paper)
   int from_iteration = 2;  // a stage's iterations 0 .. from_iteration − 1 use the first G
@@ -88,7 +89,8 @@ struct TrackerOptions {
   RefinementOptions refinement;
   // Each frame starts at the last state plus this fraction of the pose's
   // change over the last frame (0: at the last state, as the paper), after
-  // two trusted frames in a row; damped steps otherwise lag a moving head.
+  // two frames in a row tracked in place (successful, not relocated); damped
+  // steps otherwise lag a moving head.
   float motion_prediction = 0.5f;
   unsigned seed = 1;      // training-grid combinations
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
