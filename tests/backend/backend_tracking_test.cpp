@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 namespace face::testing {
@@ -19,11 +20,11 @@ constexpr int kFrames = 45;
 
 // A smooth head motion with brow activity and a half blink, around `rest`.
 // Gentler than tracker_test's on purpose, and without its jaw drop: there,
-// with full steps (the default), the CPU tracker itself turns a 1e-7
-// relative change of Δb into vertex differences of several percent of the
-// face width within 40 frames; here the same perturbation stays around
+// with full steps (the defaults until 22 Dec), the CPU tracker itself turns
+// a 1e-7 relative change of Δb into vertex differences of several percent of
+// the face width within 40 frames; here the same perturbation stays around
 // 1e-6. LargeYawAndAnOpeningJawFollowTheCpuTrack below takes such motion,
-// with damped steps.
+// with today's damped defaults.
 State trajectory(const State& rest, int frame, float phase) { return gentle_motion(rest, frame, phase, /*lively=*/true); }
 
 using TrackingTest = VulkanBackendTest;
@@ -52,23 +53,29 @@ TEST_F(TrackingTest, OneStreamFollowsTheCpuTrack) {
               kFrames, worst, worst_truth);
 }
 
-// Where full steps (eq. 10, the default) oscillate: at ±35° of yaw with the
-// jaw opening, the update's local gain reaches 2–4, and with full steps the
-// two backends' tracks of this sequence part by 8e-3 of the face width (seed
-// 8: 3.5e-2) within 30 frames; damped steps (TrackerOptions first_step and
-// step 0.3, docs/TRACKING.md "Conditioning") keep them within the 1e-3 bound
-// (measured 4e-7; 0.4: 2.5e-6). 640×480, as users' video: at 360×288 the
-// parting stays below the bound even with full steps.
+// Where full steps (eq. 10) oscillate: at ±35° of yaw with the jaw opening,
+// the update's local gain reaches 2–4, and with full steps and one G per
+// stage (the defaults until 22 Dec; CCA_TEST_PAPER_STEPS=1 runs them) the two
+// backends' tracks of this sequence part by 8.1e-3 of the face width (seed
+// 8: 3.5e-2) within 30 frames, and the CPU track is up to 13% off the truth.
+// The defaults (damped steps, the refinement, motion prediction;
+// docs/TRACKING.md "Refinement") keep them within the 1e-3 bound: measured
+// 3.7e-7, 3.1% off the truth at worst. 640×480, as users' video: at 360×288
+// the parting stays below the bound even with full steps.
 TEST_F(TrackingTest, LargeYawAndAnOpeningJawFollowTheCpuTrack) {
   constexpr int kDemandingFrames = 62;  // past the turn to 35° and most of the way back
   FaceScene scene({640, 480}, 7);
   const State rest = scene.rest(640.0f / 3.0f);
   const cv::Mat first = scene.grey_at(demanding_motion(rest, 0));
   const auto layouts = test_layouts();
-  TrackerOptions damped;
-  damped.first_step = damped.step = 0.3f;
-  Tracker cpu(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts);
-  Tracker vulkan(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, damped, layouts,
+  TrackerOptions options;  // the defaults
+  if (std::getenv("CCA_TEST_PAPER_STEPS")) {  // how the bound was shown to fail
+    options.first_step = options.step = 1.0f;
+    options.refinement.scale = 0.0f;
+    options.motion_prediction = 0.0f;
+  }
+  Tracker cpu(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, options, layouts);
+  Tracker vulkan(scene.geometry(), scene.camera(), demanding_motion(rest, 0), first, options, layouts,
                  make_backend(layouts));
   double worst = 0, worst_truth = 0;
   for (int f = 1; f < kDemandingFrames; ++f) {
