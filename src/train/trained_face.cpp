@@ -27,7 +27,7 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
                                     " pixels of the initial face lie in the frame and face the camera");
     }
     StageTrainingSet set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options);
-    LinearStage stage{spec.sfi, std::move(set.params), {}};
+    LinearStage stage{spec.sfi, std::move(set.params), {}, {}};
     stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
     if (options.refinement.enabled()) {
       set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,

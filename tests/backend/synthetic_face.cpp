@@ -15,7 +15,7 @@ TrainedFace synthetic_face(int variant, const SfiLayouts& layouts, const FaceGeo
   for (const StageSpec& spec : variant_stages(variant)) {
     const SfiLayout& layout = layouts[spec.sfi];
     const int n = layout.pixel_count();
-    LinearStage stage{spec.sfi, {}, {}};
+    LinearStage stage{spec.sfi, {}, {}, {}};
     for (ParamGroup g : spec.groups) {
       const auto p = group_params(g);
       stage.params.insert(stage.params.end(), p.begin(), p.end());
