@@ -67,6 +67,12 @@ struct RecoveryOptions {
 struct RefinementOptions {
   float scale = 0.15f;     // 0: no refinement (one G per stage, as the paper)
   int from_iteration = 2;  // a stage's iterations 0 .. from_iteration − 1 use the first G
+  // The refinement's ridge (cca::RegressionOptions::ridge; G's is
+  // TrackerOptions::regression's): its small displacements give small
+  // residuals beside the brightness rows', and G's 1e-3 damps the directions
+  // that tell them apart (held-out error near the answer 0.31 against 0.14
+  // for the pose stage with the rows).
+  double ridge = 1e-4;
   bool enabled() const { return scale > 0.0f; }
 };
 

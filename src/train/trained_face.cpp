@@ -32,7 +32,9 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     if (options.refinement.enabled()) {
       set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
                                options.refinement.scale);
-      stage.refinement = cca::fit_regression(set.inputs, set.outputs, options.regression);
+      cca::RegressionOptions regression = options.regression;
+      regression.ridge = options.refinement.ridge;
+      stage.refinement = cca::fit_regression(set.inputs, set.outputs, regression);
     }
     out.stages.push_back(std::move(stage));
   }
