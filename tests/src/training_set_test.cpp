@@ -148,8 +148,8 @@ TEST(TrainedFace, DefaultSolverGivesTheSpectralG) {
 // held-out states (another seed's grid): near the answer, within the
 // refinement's own ranges, it predicts Δb better; over the whole training
 // range, where it was not trained, worse. Measured relative errors near the
-// answer, G against the refinement: 0.27 / 0.10 (pose), 1.92 / 0.45 (mouth),
-// 0.79 / 0.61 (eyes): G overshoots there (TrackerOptions::first_step).
+// answer, G against the refinement: 0.27 / 0.075 (pose), 1.92 / 0.57 (mouth),
+// 0.79 / 0.52 (eyes): G overshoots there (TrackerOptions::first_step).
 TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
   const TrackerOptions options;
   ASSERT_TRUE(options.refinement.enabled());
@@ -167,7 +167,7 @@ TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
     const double refined_whole = cca::relative_prediction_error(trained.refinement, whole.inputs, whole.outputs);
     std::printf("stage %d: near the answer G %.3f, refinement %.3f; whole range G %.3f, refinement %.3f\n", stage,
                 g_near, refined_near, g_whole, refined_whole);
-    EXPECT_LT(refined_near, 0.85 * g_near);  // measured: 0.37, 0.23, 0.77 of G's error
+    EXPECT_LT(refined_near, 0.85 * g_near);  // measured: 0.28, 0.30, 0.65 of G's error
     EXPECT_GT(refined_whole, g_whole);
   }
 }
