@@ -16,6 +16,8 @@ void TrackerOptions::Check() const {
   if (!(first_step > 0.0f && first_step <= 1.0f)) fail("first_step must be in (0, 1]");
   if (!(step > 0.0f && step <= 1.0f)) fail("step must be in (0, 1]");
   if (!(refinement.scale >= 0.0f && refinement.scale < 1.0f)) fail("refinement.scale must be in [0, 1)");
+  if (!(refinement.animation_scale > 0.0f && refinement.animation_scale <= 1.0f))
+    fail("refinement.animation_scale must be in (0, 1]");
   if (refinement.from_iteration < 0) fail("refinement.from_iteration must not be negative");
   if (!(refinement.ridge >= 0.0)) fail("refinement.ridge must not be negative");
   if (!(motion_prediction >= 0.0f && motion_prediction <= 1.0f)) fail("motion_prediction must be in [0, 1]");

@@ -65,7 +65,11 @@ struct RecoveryOptions {
 // of the synthetic suites drops by a third to a half (docs/TRACKING.md,
 // "Refinement"); training takes 1.9× as long.
 struct RefinementOptions {
-  float scale = 0.15f;     // 0: no refinement (one G per stage, as the paper)
+  float scale = 0.15f;     // of the pose ranges; 0: no refinement (one G per stage, as the paper)
+  // Of the animation units' ranges: what two damped G iterations leave of a
+  // fast expression change is larger than of a head motion (0.15 read the
+  // units worse than one G; tuned on seeds 5 and 6, docs/TRACKING.md).
+  float animation_scale = 0.5f;
   int from_iteration = 2;  // a stage's iterations 0 .. from_iteration − 1 use the first G
   // The refinement's ridge (cca::RegressionOptions::ridge; G's is
   // TrackerOptions::regression's): its small displacements give small

@@ -31,7 +31,7 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
     if (options.refinement.enabled()) {
       set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
-                               options.refinement.scale);
+                               {options.refinement.scale, options.refinement.animation_scale});
       cca::RegressionOptions regression = options.regression;
       regression.ridge = options.refinement.ridge;
       stage.refinement = cca::fit_regression(set.inputs, set.outputs, regression);

@@ -15,7 +15,7 @@ namespace face {
 StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                                     const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
                                     std::span<const float> reference, const TrackerOptions& options,
-                                    TrainingWarp warp, float own_range) {
+                                    TrainingWarp warp, OwnRange own_range) {
   const int n = layout.pixel_count();
   if (static_cast<int>(reference.size()) != n)
     throw std::invalid_argument(layout.name + ": reference has " + std::to_string(reference.size()) +
@@ -28,7 +28,8 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
     const std::vector<int> params = group_params(group);
     if (own) out.params.insert(out.params.end(), params.begin(), params.end());
     const int count = own ? group_training_count(group) : options.invariance_states;
-    const PerturbationScale scale = own ? scaled(options.perturbation, own_range) : options.perturbation;
+    const float range = group == ParamGroup::kPose ? own_range.pose : own_range.animation;
+    const PerturbationScale scale = own ? scaled(options.perturbation, range) : options.perturbation;
     const auto grid = training_perturbations(params, count, b0, geometry.face_width(), scale,
                                              options.seed + static_cast<unsigned>(group));
     deltas.insert(deltas.end(), grid.begin(), grid.end());

@@ -33,12 +33,18 @@ enum class TrainingWarp {
 // with options.train_invariance, every other group (options.invariance_states
 // each) with its Δb entries outside `params`, so with a zero target.
 // `reference` is x_ref of the stage's SFI (layout.pixel_count() entries).
-// `own_range` scales the own groups' perturbation ranges (a refinement's
-// training, RefinementOptions); the other groups' stay whole, since what the
-// stage must learn to ignore is as large as ever.
+// How much of the training ranges a stage's own groups are perturbed over:
+// less than all for a refinement's training (RefinementOptions); the other
+// groups' stay whole, since what the stage must learn to ignore is as large
+// as ever.
+struct OwnRange {
+  float pose = 1.0f;
+  float animation = 1.0f;  // both animation groups
+};
+
 StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& camera, const State& b0,
                                     const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
                                     std::span<const float> reference, const TrackerOptions& options,
-                                    TrainingWarp warp = TrainingWarp::kAuto, float own_range = 1.0f);
+                                    TrainingWarp warp = TrainingWarp::kAuto, OwnRange own_range = {});
 
 }  // namespace face

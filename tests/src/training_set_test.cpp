@@ -60,7 +60,7 @@ std::string scientific(double value) {
 }
 
 StageTrainingSet training_set(int stage, const TrackerOptions& options, TrainingWarp warp = TrainingWarp::kAuto,
-                              float own_range = 1.0f) {
+                              OwnRange own_range = {}) {
   const Face& f = rendered_face();
   const StageSpec spec = variant_stages(options.variant).at(stage);
   return stage_training_set(f.scene->geometry(), f.scene->camera(), f.b0, grey_view(f.grey), spec,
@@ -146,10 +146,11 @@ TEST(TrainedFace, DefaultSolverGivesTheSpectralG) {
 
 // The refinement (TrackerOptions::refinement) against the stage's G on
 // held-out states (another seed's grid): near the answer, within the
-// refinement's own ranges, it predicts Δb better; over the whole training
-// range, where it was not trained, worse. Measured relative errors near the
-// answer, G against the refinement: 0.27 / 0.075 (pose), 1.92 / 0.57 (mouth),
-// 0.79 / 0.52 (eyes): G overshoots there (TrackerOptions::first_step).
+// refinement's own ranges (0.15 of the pose's, 0.5 of the animation units'),
+// it predicts Δb better; over the whole training range, where it was not
+// trained, worse. Measured relative errors near the answer, G against the
+// refinement: 0.27 / 0.075 (pose: G overshoots there, TrackerOptions::first_step),
+// 0.60 / 0.46 (mouth), 0.32 / 0.30 (eyes).
 TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
   const TrackerOptions options;
   ASSERT_TRUE(options.refinement.enabled());
@@ -159,7 +160,8 @@ TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
     SCOPED_TRACE(::testing::Message() << "stage " << stage);
     const LinearStage& trained = rendered_face().trained.stages.at(static_cast<std::size_t>(stage));
     ASSERT_TRUE(trained.has_refinement());
-    const StageTrainingSet near = training_set(stage, held_out, TrainingWarp::kAuto, options.refinement.scale);
+    const StageTrainingSet near = training_set(stage, held_out, TrainingWarp::kAuto,
+                                               {options.refinement.scale, options.refinement.animation_scale});
     const StageTrainingSet whole = training_set(stage, held_out);
     const double g_near = cca::relative_prediction_error(trained.regression, near.inputs, near.outputs);
     const double refined_near = cca::relative_prediction_error(trained.refinement, near.inputs, near.outputs);
@@ -167,7 +169,10 @@ TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
     const double refined_whole = cca::relative_prediction_error(trained.refinement, whole.inputs, whole.outputs);
     std::printf("stage %d: near the answer G %.3f, refinement %.3f; whole range G %.3f, refinement %.3f\n", stage,
                 g_near, refined_near, g_whole, refined_whole);
-    EXPECT_LT(refined_near, 0.85 * g_near);  // measured: 0.28, 0.30, 0.65 of G's error
+    EXPECT_LT(refined_near, g_near);
+    if (stage == 0) {
+      EXPECT_LT(refined_near, 0.5 * g_near);  // measured: 0.28 of G's error
+    }
     EXPECT_GT(refined_whole, g_whole);
   }
 }

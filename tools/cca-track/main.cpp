@@ -231,6 +231,9 @@ int main(int argc, char** argv) {
                  "train a second G per stage on perturbations this fraction of the training ranges, for the "
                  "iterations near the answer (0: one G, as the paper)")
       ->capture_default_str();
+  app.add_option("--refine-animation-scale", args.tracker.refinement.animation_scale,
+                 "the same for the animation units' ranges")
+      ->capture_default_str();
   app.add_option("--refine-from", args.tracker.refinement.from_iteration,
                  "the first iteration of each stage that uses the refinement's G")
       ->capture_default_str();
