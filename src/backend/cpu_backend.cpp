@@ -105,9 +105,7 @@ int CpuBackend::sample(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scra
 
 void CpuBackend::solve_one(const Stream& s, StageModel which, const PatchMaps& maps, Scratch& scratch,
                            Eigen::VectorXf& delta) const {
-  const LinearStage& stage = s.face.stages.at(which.stage);
-  if (which.refinement && !stage.has_refinement())
-    throw std::invalid_argument("stage " + std::to_string(which.stage) + " of this stream has no refinement");
+  const LinearStage& stage = solved_stage(s.face, which);
   const SfiLayout& layout = (*layouts_)[stage.sfi];
   const std::vector<float>& reference = s.face.reference[static_cast<int>(stage.sfi)];
   const cca::RegressionModel& model = stage.model(which.refinement);

@@ -69,6 +69,11 @@ struct StageModel {
   bool refinement;
 };
 
+// The stage of `face` that `which` names, for the host backends' solve:
+// throws std::out_of_range for no such stage, std::invalid_argument for a
+// refinement the stage lacks.
+const LinearStage& solved_stage(const TrainedFace& face, StageModel which);
+
 class TrackingBackend {
  public:
   virtual ~TrackingBackend() = default;

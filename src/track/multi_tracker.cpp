@@ -244,8 +244,9 @@ void MultiTracker::submit(std::span<const StreamFrame> frames) {
                              : st.state;
     requests_[i].commit_reference = st.trusted;
   }
-  const int refine_from = options_.refinement.enabled() ? options_.refinement.from_iteration : options_.iterations;
-  backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step, refine_from});
+  // Without a refinement (options_.refinement off) no stage has one, and refine_from is moot.
+  backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step,
+                               options_.refinement.from_iteration});
   pending_ = true;
 }
 

@@ -66,9 +66,7 @@ void PhotometricCpuBackend::solve(StageModel model, std::span<const int> streams
   check_batch(streams.size(), maps.size(), deltas.size(), "solve");
   for (std::size_t i = 0; i < streams.size(); ++i) {
     const Stream& s = stream(streams[i]);
-    const LinearStage& stage = s.face.stages.at(static_cast<std::size_t>(model.stage));
-    if (model.refinement && !stage.has_refinement())
-      throw std::invalid_argument("stage " + std::to_string(model.stage) + " of this stream has no refinement");
+    const LinearStage& stage = solved_stage(s.face, model);
     const std::vector<float>& r = residual(s, stage.sfi, *maps[i], options_.solve);
     const Eigen::Map<const Eigen::RowVectorXf> row(r.data(), static_cast<Eigen::Index>(r.size()));
     deltas[i] = stage.model(model.refinement).predict(row).transpose();

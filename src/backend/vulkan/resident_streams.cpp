@@ -91,7 +91,7 @@ void ResidentStreams::define_stages(const TrainedFace& face) {
       if (stage.params[k] != stage.params[0] + static_cast<int>(k))
         throw std::invalid_argument("the Vulkan backend needs each stage's state entries to be contiguous");
     const std::uint32_t models = stage.has_refinement() ? 2 : 1;
-    const StageShape shape{stage.sfi, params, models, shaders::model_texels(params, models), (params + 3) / 4,
+    const StageShape shape{stage.sfi, params, models, shaders::model_texels(params, models), shaders::g_texels(params),
                            static_cast<std::uint32_t>(layout.pixel_count()),
                            static_cast<std::uint32_t>(layout.patches.size()),
                            static_cast<std::uint32_t>(stage.params[0])};

@@ -1,8 +1,8 @@
 #pragma once
 // What stays on the device: per stage and stream its model rows (G, the
 // refinement's G and x_ref interleaved per pixel, so that they come in the
-// same fetches; see FACE_BINDING_MODEL) and its biases; per SFI the pixel words shared by all
-// streams. Streams are stored one after another in growable device-local
+// same fetches; see FACE_BINDING_MODEL) and its biases; per SFI the pixel
+// words shared by all streams. Streams are stored one after another in growable device-local
 // buffers, so stream s of a stage starts at texel s · pixels · texels.
 
 #include "backend/vulkan/growable_buffer.h"
