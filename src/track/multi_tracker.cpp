@@ -176,23 +176,33 @@ void MultiTracker::compute_maps(SfiKind sfi, std::span<const int> which) {
   }
 }
 
-std::vector<bool> MultiTracker::choose_starts(std::span<const StreamFrame> frames) {
-  std::vector<bool> relocated(frames.size(), false);
+void MultiTracker::choose_starts(std::span<const StreamFrame> frames) {
+  relocated_.assign(frames.size(), false);
+  redetected_.assign(frames.size(), false);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const int s = frames[i].stream;
     Stream& st = streams_[static_cast<std::size_t>(s)];
-    if (st.lost_run == 0) continue;
+    if (st.lost_run == 0) {
+      if (!st.redetect) continue;
+      st.redetect = false;
+      st.redetected_from = st.state;
+      if (!relocator_) continue;
+      if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
+        st.state = clamp_animation(*found);
+        redetected_[i] = true;
+      }
+      continue;
+    }
     // Where the last frames left the state is not to be trusted: an occluder
     // or a cut drags it anywhere. After hold_frames, follow it anyway.
     if (st.lost_run <= options_.recovery.hold_frames) st.state = st.last_good;
     if (relocator_ && (st.lost_run - 1) % options_.recovery.relocate_every == 0) {
       if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
         st.state = clamp_animation(*found);
-        relocated[i] = true;
+        relocated_[i] = true;
       }
     }
   }
-  return relocated;
 }
 
 std::vector<TrackedFrame> MultiTracker::track(std::span<const StreamFrame> frames) {
@@ -233,13 +243,13 @@ void MultiTracker::submit(std::span<const StreamFrame> frames) {
   }
   for (const StreamFrame& f : frames) backend_->set_frame(stream(f.stream).backend_index, f.grey);
   pending_frames_.assign(frames.begin(), frames.end());
-  relocated_ = choose_starts(frames);
+  choose_starts(frames);
   requests_.resize(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Stream& st = streams_[static_cast<std::size_t>(frames[i].stream)];
     requests_[i].stream = st.backend_index;
     // Where the last frames were lost or relocated, st.motion is zero.
-    requests_[i].start = st.lost_run == 0 && !relocated_[i]
+    requests_[i].start = st.lost_run == 0 && !relocated_[i] && !redetected_[i]
                              ? State(st.state + options_.motion_prediction * st.motion)
                              : st.state;
     requests_[i].commit_reference = st.trusted;
@@ -273,11 +283,16 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     t.normalized_residual = m.normalized_residual;
     match_regions(results[i].stats, options_.regions, t);
     judge(s, t, relocated_[i]);
+    t.relocated = relocated_[i] || redetected_[i];
     const bool in_place = t.success && !relocated_[i];
+    // A redetected frame's start is the detection; its motion is from the
+    // relocated frame before it, whose result was trusted.
+    const State& previous = redetected_[i] ? st.redetected_from : before;
     st.motion.setZero();
-    if (in_place && st.tracked_in_place)
-      st.motion.head<kPoseSize>() = st.state.head<kPoseSize>() - before.head<kPoseSize>();
+    if (in_place && (st.tracked_in_place || redetected_[i]))
+      st.motion.head<kPoseSize>() = st.state.head<kPoseSize>() - previous.head<kPoseSize>();
     st.tracked_in_place = in_place;
+    st.redetect = t.success && relocated_[i];
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
     st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
@@ -288,7 +303,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     if (relocated_[i] && t.loss == LossReason::kResidual && t.normalized_residual > options_.recovery.retrain_residual)
       suspects.push_back(static_cast<int>(i));
     else
-      st.mismatched_run = 0;
+      st.mismatched_run = st.uniform_run = 0;
   }
   retrain_changed(suspects, start, out);
   install_finished();
@@ -359,19 +374,27 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
       if (matches[s].normalized_residual > options_.recovery.retrain_residual)
         still.push_back(i);
       else
-        streams_[s].mismatched_run = 0;
+        streams_[s].mismatched_run = streams_[s].uniform_run = 0;
     }
     suspects = std::move(still);
   }
   for (int i : suspects) {
     const int s = pending_frames_[static_cast<std::size_t>(i)].stream;
     Stream& st = streams_[s];
-    if (++st.mismatched_run < options_.recovery.retrain_after) continue;
+    // Partly matching regions are an occluder's mark (RecoveryOptions::retrain_after_partial).
+    const TrackedFrame& t = out[i];
+    const bool partial = t.worst_region_correlation < options_.regions.covered_correlation &&
+                         t.mismatched_regions < t.judged_regions;
+    ++st.mismatched_run;
+    st.uniform_run = partial ? 0 : st.uniform_run + 1;
+    if (st.uniform_run < options_.recovery.retrain_after &&
+        st.mismatched_run < options_.recovery.retrain_after_partial)
+      continue;
     // Trained beside the tracking of the others; the stream sits out until
     // its new model is in (install()), and then starts from here.
     start_training(s, start[i], pending_frames_[static_cast<std::size_t>(i)].grey);
     st.state = st.last_good = start[i];
-    st.lost_run = st.mismatched_run = 0;
+    st.lost_run = st.mismatched_run = st.uniform_run = 0;
     st.trusted = false;  // the new reference is this frame's own
     st.motion.setZero();
     st.tracked_in_place = false;

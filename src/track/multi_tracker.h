@@ -130,9 +130,16 @@ class MultiTracker {
     // zero unless that frame and the one before were tracked in place.
     State motion = State::Zero();
     bool tracked_in_place = false;  // the last frame succeeded without a relocation
+    // The last frame was relocated and succeeded: the face's motion is not
+    // known, and a face coming back into view moves fast, so the next frame
+    // starts from a fresh detection too and its motion is taken from the two
+    // (MultiTracker::choose_starts).
+    bool redetect = false;
+    State redetected_from = State::Zero();  // that relocated frame's result
     int lost_run = 0;         // lost frames in a row
     bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match
+    int uniform_run = 0;      // the last of them in a row whose SFI_1 regions all matched or all did not
     int retrains = 0;
     bool trusted = false;     // the last frame was trusted: its reference update is kept
     int backend_index = -1;   // −1 until its first model is registered
@@ -149,8 +156,10 @@ class MultiTracker {
   void install_finished();
   // Throws std::logic_error naming why stream s cannot be listed in a batch.
   void check_listable(int s) const;
-  // Where each listed stream starts this frame; true where its relocator found the face.
-  std::vector<bool> choose_starts(std::span<const StreamFrame> frames);
+  // Where each listed stream starts this frame: relocated_ is true where its
+  // relocator found the face after a loss, redetected_ where it found it
+  // again on the frame after a relocation.
+  void choose_starts(std::span<const StreamFrame> frames);
   // How well `sfi` at each stream's state matches its reference.
   struct SfiMatch {
     float normalized_residual = INFINITY;  // rms(x − x_ref) / std(x_ref) over the valid pixels
@@ -181,6 +190,7 @@ class MultiTracker {
   std::vector<StreamFrame> pending_frames_;
   std::vector<FrameRequest> requests_;
   std::vector<bool> relocated_;
+  std::vector<bool> redetected_;
   bool pending_ = false;
   std::vector<StreamFrame> all_frames_;  // the all-streams submit's list
   std::vector<PatchMaps> maps_;

@@ -27,13 +27,13 @@ struct PhotometricOptions {
   // Training rows that are brightness changes of the first frame's SFI with a
   // zero target (L(x_ref) − x_ref for random L of `augment_basis`), per stage:
   // G learns to ignore them, as invariance training makes it ignore the other
-  // parameter groups. Needs no change in the tracking kernels. 0: none. 200
-  // makes every lighting change but a cast shadow track within 1%, and
-  // constant light as well as without, but off by default: with them G turns
-  // float-rounding differences of the backends into tracks 0.2–3.7% of the
-  // face width apart within 45 frames (5e-5 without; docs/TRACKING.md, "The
-  // photometric default").
-  int augment_states = 0;
+  // parameter groups. Needs no change in the tracking kernels. 0: none. With
+  // 200 every lighting change but a cast shadow tracks within 1% of the face
+  // width (a gain swing 3.6% → 0.6%), photo faces at constant light as well
+  // as without, the procedural face a little worse (0.46% → 0.59%). The
+  // default since damped steps keep the backends' tracks together with them
+  // (docs/TRACKING.md, "Brightness rows by default").
+  int augment_states = 200;
   PhotometricBasis augment_basis = PhotometricBasis::kGradient;
   float augment_gain = 0.3f;      // largest relative gain change (±30%)
   float augment_offset = 0.1f;    // largest offset, grey levels in [0, 1] SFI units

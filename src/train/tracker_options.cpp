@@ -30,6 +30,8 @@ void TrackerOptions::Check() const {
     fail("regions.min_correlation must be in (-1, 1)");
   if (!(regions.min_update_correlation >= regions.min_correlation && regions.min_update_correlation <= 1.0f))
     fail("regions.min_update_correlation must be in [min_correlation, 1]");
+  if (!(regions.covered_correlation > -1.0f && regions.covered_correlation < 1.0f))
+    fail("regions.covered_correlation must be in (-1, 1)");
   if (!(regions.min_contrast >= 0.0f)) fail("regions.min_contrast must not be negative");
   if (!(regions.side_panel_max_yaw_deg >= 0.0f)) fail("regions.side_panel_max_yaw_deg must not be negative");
   if (regions.min_pixels < 2) fail("regions.min_pixels must be at least 2");
@@ -40,6 +42,8 @@ void TrackerOptions::Check() const {
   if (recovery.relocate_every < 1) fail("recovery.relocate_every must be at least 1");
   if (recovery.hold_frames < 1) fail("recovery.hold_frames must be at least 1");
   if (recovery.retrain_after < 1) fail("recovery.retrain_after must be at least 1");
+  if (recovery.retrain_after_partial < recovery.retrain_after)
+    fail("recovery.retrain_after_partial must be at least recovery.retrain_after");
   if (!(recovery.retrain_residual > 0.0f)) fail("recovery.retrain_residual must be positive");
   if (train_invariance && invariance_states < 1 + 2 * static_cast<int>(std::size(kGridLevels)) * kPoseSize)
     fail("invariance_states must cover the single-axis sweeps of the pose group");

@@ -31,6 +31,11 @@ struct RegionLossOptions {
   // at least this: an occluder creeping in must not be learned before it is
   // large enough to mark the frame lost.
   float min_update_correlation = 0.5f;
+  // Below it a region is covered: an occluder takes a region's correlation to
+  // about 0 (0.02–0.32 in the photo hard case), light and noise alone keep it
+  // at ≥ 0.45. A frame with a covered region beside matching ones is partly
+  // hidden, which RecoveryOptions::retrain_after_partial is for.
+  float covered_correlation = 0.3f;
   float min_contrast = 0.02f;      // x_ref std (grey levels / 255) below which noise decides a region's correlation: not judged
   int min_pixels = 50;             // valid pixels below which a region is not judged
   // Beyond this |yaw| SFI_1's side panels (its outer region columns, each half
@@ -54,6 +59,14 @@ struct RecoveryOptions {
   // changed: a cut, new lighting) rather than just above lost_residual (which
   // an occluder also causes; retraining on it would learn the occluder).
   int retrain_after = 3;
+  // ... but after this many when the frame's SFI_1 regions partly match and
+  // are partly covered (RegionLossOptions::covered_correlation): that is what
+  // an occluder looks like, and light keeps the whole residual
+  // above retrain_residual, so a few frames under it were retrained on it
+  // (the photo hard case of docs/TRACKING.md: 28 frames to re-track). A
+  // changed face matches in every region or in none; one that lasts this long
+  // is learned anyway, whatever covers it.
+  int retrain_after_partial = 30;
   float retrain_residual = 1.0f;
 };
 

@@ -200,34 +200,44 @@ TEST(LossRecovery, OccluderIsFlaggedAndTrackingResumesAfterIt) { track_through_o
 TEST(LossRecovery, OccluderIsNotLearnedWhenTheDetectorFindsTheFaceBehindIt) { track_through_occluder(true); }
 
 // An occluder (0.8 face widths) while the light changes (gain
-// ±30%, a side light ±40%), with the brightness rows (--photometric-train
-// 200; without them the light alone puts the track 5% off): the frames it covers
+// ±30%, a side light ±40%), with the brightness rows (the default; without
+// them the light alone puts the track 5% off): the frames it covers
 // are marked lost, no other frame is, and the track is back within 5 frames
 // of it leaving. The light alone makes the global residual exceed what the
-// occluder does; the regions tell them apart.
-TEST(LossRecovery, OccluderUnderChangingLightIsFlaggedAndNothingElse) {
+// occluder does; the regions tell them apart. With a relocator that finds
+// the face behind the occluder on every frame (the truth, the worst case),
+// the light keeps every relocated frame's residual above the retrain
+// threshold: the regions, partly covered, must still keep the occluder from
+// being learned (RecoveryOptions::retrain_after_partial).
+struct LitOccluder {
+  float gain_period_s = 3.0f;
+  float occluder_size = 0.8f;  // of the face width
+  float noise = 0.0f;          // grey levels
+};
+void track_lit_occluder(bool with_relocator, const LitOccluder& scenario) {
   synth::SynthOptions o = sequence_options(57, 80);
+  o.degradation.noise_sigma = scenario.noise;
   o.degradation.lighting.gain_swing = 0.3f;
-  o.degradation.lighting.gain_swing_period_s = 3.0f;
+  o.degradation.lighting.gain_swing_period_s = scenario.gain_period_s;
   o.degradation.lighting.side_light = 0.4f;
   o.degradation.lighting.side_light_period_s = 4.0f;
   o.degradation.occlusion = true;
   o.degradation.occlusion_start = 0.5f;
   o.degradation.occlusion_end = 0.625f;  // frames 40–50
-  o.degradation.occlusion_size = 0.8f;
+  o.degradation.occlusion_size = scenario.occluder_size;
   synth::SyntheticSequence seq(testing::candide(), o);
   const synth::Scene& scene = seq.scene();
-  TrackerOptions options;
-  options.photometric.augment_states = 200;
-  MultiTracker tracker(options, std::make_unique<CpuBackend>(layouts()), layouts());
+  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
   tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), to_grey(seq.frame(0).bgr));
+  int f = 1;
+  if (with_relocator) tracker.set_relocator([&](int, const cv::Mat&) -> std::optional<State> { return seq.state(f); });
   int covered = 0, covered_lost = 0, false_alarms = 0, last_covered = -1, bad_after = 0;
-  for (int f = 1; f < seq.frame_count(); ++f) {
+  for (; f < seq.frame_count(); ++f) {
     const synth::SynthFrame frame = seq.frame(f);
     const cv::Mat grey = to_grey(frame.bgr);
     const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&grey, 1))[0];
     const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
-    print_frame("lit occluder", f, t, error);
+    print_frame(with_relocator ? "lit occluder+relocator" : "lit occluder", f, t, error);
     if (frame.occluded_fraction > 0.0f) last_covered = f;
     // Measured (seed 57): 4 of the 6 frames with ≥ 20% of the face hidden
     // lost (the other two: worst region correlation 0.64, 0.67), none else.
@@ -244,7 +254,16 @@ TEST(LossRecovery, OccluderUnderChangingLightIsFlaggedAndNothingElse) {
   EXPECT_GE(3 * covered_lost, 2 * covered) << "most frames with ≥ 20% of the face hidden must be marked lost";
   EXPECT_EQ(false_alarms, 0) << "light alone must not mark a frame lost";
   EXPECT_EQ(bad_after, 0) << "5 frames after the occluder the track must be within 2% of the face width";
-  EXPECT_EQ(tracker.retrain_count(0), 0);
+  EXPECT_EQ(tracker.retrain_count(0), 0) << "an occluder must not be learned";
+}
+
+TEST(LossRecovery, OccluderUnderChangingLightIsFlaggedAndNothingElse) { track_lit_occluder(false, LitOccluder{}); }
+// An occluder as wide as the face (frames 40–50, 1.3–1.7 s) at the gain's
+// peak (1.3 at 1.5 s), under σ = 4 noise: the light takes every SFI's
+// residual above the retrain threshold on the relocated frames, and before
+// retrain_after_partial two retrains learned the occluder here.
+TEST(LossRecovery, OccluderUnderChangingLightIsNotLearnedWhenTheDetectorFindsTheFace) {
+  track_lit_occluder(true, LitOccluder{.gain_period_s = 6.0f, .occluder_size = 1.0f, .noise = 4.0f});
 }
 
 // A cut to another, smaller face in dimmer light: lost at once; the
@@ -298,6 +317,10 @@ TEST(LossRecovery, CutToAnotherFaceIsRelocatedAndRetrained) {
 
 // The head moves sideways out of the picture and back; a relocator (the
 // truth, standing in for the detector) finds it once it is back inside.
+// Coming back at 0.1 face widths per frame, the frame after the relocation
+// starts from a new detection too (MultiTracker's redetect): from the
+// relocated frame's result, with no motion to predict from, the brightness
+// rows' G ended 4.7% behind and relocated and lost frames alternated.
 TEST(LossRecovery, FaceLeavingTheFrameIsFlagged) {
   const CandideModel& model = testing::candide();
   const auto space = synth::TextureSpace::for_model(model);

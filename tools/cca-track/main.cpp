@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
                "after losing the face, look for it with the detector (and retrain when it has changed); "
                "default on, off = wait for it where it was last seen");
   app.add_option("--photometric-train", args.tracker.photometric.augment_states,
-                 "zero-target training rows of brightness changes per stage (0: none)")
+                 "zero-target training rows of brightness changes per stage: G learns to ignore changes of light (0: none, as the paper)")
       ->capture_default_str();
   app.add_option("--photometric-augment", args.photometric_augment,
                  "what those rows change: gain (gain, offset), gradient (also linear gradients), regions (per band)")
