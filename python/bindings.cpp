@@ -233,8 +233,10 @@ struct VideoArguments {
   float alpha = 0.99f, first_step = cca_tracker::Options{}.first_step, step = cca_tracker::Options{}.step;
   float refine_scale = cca_tracker::Options{}.refine_scale;
   int refine_from = cca_tracker::Options{}.refine_from;
+  float refine_animation_scale = cca_tracker::Options{}.refine_animation_scale;
   float motion_prediction = cca_tracker::Options{}.motion_prediction;
   bool train_invariance = true;
+  int brightness_rows = cca_tracker::Options{}.brightness_rows;
   cca_tracker::VideoOptions video;
 };
 
@@ -248,7 +250,8 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
       with_log({.backend = a.backend, .device = a.device, .detector = a.detector, .relocate = a.relocate,
                 .variant = a.variant, .iterations = a.iterations, .alpha = a.alpha, .first_step = a.first_step,
                 .step = a.step, .refine_scale = a.refine_scale, .refine_from = a.refine_from,
-                .motion_prediction = a.motion_prediction, .train_invariance = a.train_invariance, .log = nullptr},
+                .refine_animation_scale = a.refine_animation_scale, .motion_prediction = a.motion_prediction,
+                .train_invariance = a.train_invariance, .brightness_rows = a.brightness_rows, .log = nullptr},
                log);
   py::gil_scoped_release unlocked;
   return cca_tracker::track_video(video, start, loaded, options, a.video);
@@ -257,10 +260,14 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
 VideoArguments video_arguments(const std::string& backend, const std::string& device, const std::string& detector,
                                bool relocate, int max_frames, int variant, int iterations, float alpha,
                                float first_step, float step, float refine_scale, int refine_from,
-                               float motion_prediction, bool train_invariance, int max_faces, int detect_every,
-                               int forget_after, int init_frames) {
-  VideoArguments a{backend,    device,       detector,    relocate,          variant,          iterations, alpha,
-                   first_step, step,         refine_scale, refine_from,      motion_prediction, train_invariance, {}};
+                               float refine_animation_scale, float motion_prediction, bool train_invariance,
+                               int brightness_rows, int max_faces, int detect_every, int forget_after,
+                               int init_frames) {
+  VideoArguments a{backend,      device,      detector,
+                   relocate,     variant,     iterations,
+                   alpha,        first_step,  step,
+                   refine_scale, refine_from, refine_animation_scale,
+                   motion_prediction, train_invariance, brightness_rows, {}};
   a.video.max_frames = max_frames;
   a.video.max_faces = max_faces;
   a.video.detect_every = detect_every;
@@ -273,12 +280,12 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
 #define CCA_VIDEO_PARAMETERS                                                                                       \
   const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
       int iterations, float alpha, float first_step, float step, float refine_scale, int refine_from,              \
-      float motion_prediction, bool train_invariance, int max_faces, int detect_every, int forget_after,           \
-      int init_frames, const py::object &log
+      float refine_animation_scale, float motion_prediction, bool train_invariance, int brightness_rows,           \
+      int max_faces, int detect_every, int forget_after, int init_frames, const py::object &log
 #define CCA_VIDEO_ARGUMENTS                                                                                        \
   video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,  \
-                  refine_scale, refine_from, motion_prediction, train_invariance, max_faces, detect_every,          \
-                  forget_after, init_frames)
+                  refine_scale, refine_from, refine_animation_scale, motion_prediction, train_invariance,           \
+                  brightness_rows, max_faces, detect_every, forget_after, init_frames)
 
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
                   CCA_VIDEO_PARAMETERS) {
@@ -387,27 +394,31 @@ PYBIND11_MODULE(_core, m) {
                         "(H x W uint8 grey, or H x W x 3 BGR) decoded by any means.")
       .def(py::init([](const py::object& model, const std::string& backend, const std::string& device,
                        const std::string& detector, bool relocate, int variant, int iterations, float alpha,
-                       float first_step, float step, float refine_scale, int refine_from, float motion_prediction,
-                       bool train_invariance, const py::object& log) {
+                       float first_step, float step, float refine_scale, int refine_from,
+                       float refine_animation_scale, float motion_prediction, bool train_invariance,
+                       int brightness_rows, const py::object& log) {
              return std::make_unique<PyTracker>(
                  model, with_log({.backend = backend, .device = device, .detector = detector, .relocate = relocate,
                                   .variant = variant, .iterations = iterations, .alpha = alpha,
                                   .first_step = first_step, .step = step, .refine_scale = refine_scale,
-                                  .refine_from = refine_from, .motion_prediction = motion_prediction,
-                                  .train_invariance = train_invariance, .log = nullptr},
+                                  .refine_from = refine_from, .refine_animation_scale = refine_animation_scale,
+                                  .motion_prediction = motion_prediction, .train_invariance = train_invariance,
+                                  .brightness_rows = brightness_rows, .log = nullptr},
                                  log));
            }),
            "model"_a = py::none(), "backend"_a = "auto", "device"_a = "", "detector"_a = "auto", "relocate"_a = true,
            "variant"_a = 3, "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,
            "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,
            "refine_from"_a = cca_tracker::Options{}.refine_from,
+           "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,
            "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,
-           "log"_a = py::none(),
+           "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "log"_a = py::none(),
            "backend: cpu, vulkan or auto; device: Vulkan device index or name part; detector: auto, dlib or haar "
            "(for init='auto' and for finding a lost face when relocate); first_step, step: the fraction of each update "
            "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); refine_scale, "
-           "refine_from: the second regression per stage near the answer (0: none); motion_prediction: the fraction "
-           "of the last frame's head motion each frame starts ahead; log: a callable for one-line "
+           "refine_from, refine_animation_scale: the second regression per stage near the answer (0: none); "
+           "motion_prediction: the fraction of the last frame's head motion each frame starts ahead; brightness_rows: "
+           "training rows per stage that are changes of light (0: none, as the paper); log: a callable for one-line "
            "notes.")
       .def("add_stream", &PyTracker::add_stream, "first_frame"_a, "init"_a = "auto",
            "Trains a new stream on its first frame; init: 'auto', an INIT.json path or its content as a dict. "
@@ -442,8 +453,9 @@ PYBIND11_MODULE(_core, m) {
       "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                  \
       "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,              \
       "refine_from"_a = cca_tracker::Options{}.refine_from,                                                        \
+      "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,                                  \
       "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,              \
-      "max_faces"_a = video.max_faces,                                                                              \
+      "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "max_faces"_a = video.max_faces,                \
       "detect_every"_a = video.detect_every, "forget_after"_a = video.forget_after,                                 \
       "init_frames"_a = video.init_frames, "log"_a = py::none()
   m.def("track_video", &track_video, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),

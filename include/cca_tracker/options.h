@@ -38,9 +38,17 @@ struct CCA_TRACKER_API Options {
   // regression per stage, as the paper (docs/TRACKING.md, "Refinement").
   float refine_scale = 0.15f;
   int refine_from = 2;
+  // The same for the animation units' ranges (what two damped iterations
+  // leave of a fast expression change is larger than of a head motion).
+  float refine_animation_scale = 0.5f;
   // Each frame starts this fraction of the last frame's head motion ahead, in [0, 1].
   float motion_prediction = 0.5f;
   bool train_invariance = true;  // train each stage to ignore the others' parameters
+  // Training rows per stage that are changes of light (gains, offsets,
+  // gradients of the first frame) with a zero target, so that the tracker
+  // ignores light; 0: none, as the paper (docs/TRACKING.md, "Brightness rows
+  // by default").
+  int brightness_rows = 200;
   // Receives one line per decision worth knowing (device chosen, face found);
   // nothing is printed when empty.
   std::function<void(std::string_view line)> log;

@@ -46,7 +46,7 @@ def parse_args(argv):
         "(damaged; its rows up to the damage are written, as cca-track does). cca-track's options that make no sense "
         "for one task per video file are refused: --overlay and --out - (only TRACK.csv comes back from a worker), "
         "--camera, streams, image folders, --images-fps and --keep-up (inputs are video files), --profile (device "
-        "timing of one process), --photometric-normalize/--photometric-stats/--photometric-train/"
+        "timing of one process), --photometric-normalize/--photometric-stats/"
         "--photometric-augment, --regression-solver and the --init-*-sigma / --init-robust-rounds priors (tuning "
         "the library does not take). See docs/SCALING.md.")
     where = p.add_mutually_exclusive_group(required=True)
@@ -81,6 +81,8 @@ def parse_args(argv):
     p.add_argument("--alpha", type=float, default=0.99, help="reference update weight of eq. 11, as cca-track")
     p.add_argument("--train-invariance", action=argparse.BooleanOptionalAction, default=True,
                    help="train each stage to ignore the others' parameters (default on), as cca-track")
+    p.add_argument("--photometric-train", type=_count(0), default=200, metavar="N",
+                   help="training rows per stage that are changes of light (default 200; 0: none), as cca-track")
     args = p.parse_args(argv)
     if args.max_faces > 64:
         p.error(f"--max-faces {args.max_faces}: at most 64, as cca-track")
@@ -213,7 +215,7 @@ def run(args):
     options = {"backend": args.backend, "device": args.device, "detector": args.detector,
                "relocate": args.relocate, "max_frames": args.frames, "variant": args.variant,
                "iterations": args.iterations, "alpha": args.alpha, "train_invariance": args.train_invariance,
-               "max_faces": args.max_faces, "detect_every": args.detect_every, "forget_after": args.forget_after,
+               "brightness_rows": args.photometric_train, "max_faces": args.max_faces, "detect_every": args.detect_every, "forget_after": args.forget_after,
                "init_frames": args.init_frames}
     cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True,
                            dashboard_address=None) if args.local else None

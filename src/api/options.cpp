@@ -26,8 +26,10 @@ face::TrackerOptions tracker_options(const Options& options) {
   out.step = options.step;
   out.refinement.scale = options.refine_scale;
   out.refinement.from_iteration = options.refine_from;
+  out.refinement.animation_scale = options.refine_animation_scale;
   out.motion_prediction = options.motion_prediction;
   out.train_invariance = options.train_invariance;
+  out.photometric.augment_states = options.brightness_rows;
   return out;
 }
 

@@ -132,6 +132,15 @@ def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
     got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
                                       refine_scale=0.3, refine_from=1, motion_prediction=0)
     assert got.text == paper.read_bytes() != out.read_bytes()
+    # And the brightness rows and the animation units' refinement range
+    # (--photometric-train, --refine-animation-scale).
+    unlit = tmp_path / "unlit.csv"
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),
+                    "--out", str(unlit), "--backend", "cpu", "--frames", "5", "--photometric-train", "0",
+                    "--refine-animation-scale", "0.3"], check=True, capture_output=True)
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
+                                      brightness_rows=0, refine_animation_scale=0.3)
+    assert got.text == unlit.read_bytes() != out.read_bytes()
 
 
 def cca_track_csv(video, out, *flags):
