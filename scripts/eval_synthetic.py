@@ -43,6 +43,7 @@ PHOTOMETRIC = [
     ("plain", ["--photometric-train", "0"]),
     ("train gain", ["--photometric-train", "200", "--photometric-augment", "gain"]),
     ("train gradient", ["--photometric-train", "200", "--photometric-augment", "gradient"]),
+    ("train gradient 400", ["--photometric-train", "400", "--photometric-augment", "gradient"]),
     ("train gradient + stats gradient", ["--photometric-train", "200", "--photometric-stats", "gradient"]),
     ("normalize gain", ["--photometric-normalize", "gain", "--photometric-stats", "gain"]),
     ("normalize gradient", ["--photometric-normalize", "gradient", "--photometric-stats", "gradient"]),
