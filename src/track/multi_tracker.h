@@ -127,7 +127,8 @@ class MultiTracker {
     float rest_depth;         // tz it was trained at
     State last_good;          // state of the last trusted frame
     // The pose's change over the last frame, for TrackerOptions::motion_prediction:
-    // zero unless that frame and the one before were tracked in place.
+    // zero unless that frame and the one before were tracked in place, or
+    // that frame was the redetection after a successful relocation.
     State motion = State::Zero();
     bool tracked_in_place = false;  // the last frame succeeded without a relocation
     // The last frame was relocated and succeeded: the face's motion is not
@@ -139,7 +140,7 @@ class MultiTracker {
     int lost_run = 0;         // lost frames in a row
     bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match
-    int uniform_run = 0;      // the last of them in a row whose SFI_1 regions all matched or all did not
+    int uniform_run = 0;      // the last of them in a row not partly covered (RecoveryOptions::retrain_after_partial)
     int retrains = 0;
     bool trusted = false;     // the last frame was trusted: its reference update is kept
     int backend_index = -1;   // −1 until its first model is registered

@@ -112,8 +112,9 @@ struct TrackerOptions {
   RefinementOptions refinement;
   // Each frame starts at the last state plus this fraction of the pose's
   // change over the last frame (0: at the last state, as the paper), after
-  // two frames in a row tracked in place (successful, not relocated); damped
-  // steps otherwise lag a moving head.
+  // two frames in a row tracked in place (successful, not relocated), or a
+  // relocation and the redetection after it; damped steps otherwise lag a
+  // moving head.
   float motion_prediction = 0.5f;
   unsigned seed = 1;      // training-grid combinations
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
