@@ -114,6 +114,28 @@ TEST(LossCheck, RegionCorrelationKeepsLightAndLosesAnOccluder) {
   EXPECT_TRUE(std::isnan(region_correlation(sums_of([](float, int) { return 0.3f; }, 0.1f, 20), options)));
 }
 
+// The occluder rule's options are checked with the others, and the error
+// names the field.
+TEST(LossCheck, TheOccluderRulesOptionsAreChecked) {
+  auto message = [](const TrackerOptions& o) -> std::string {
+    try {
+      o.Check();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message(TrackerOptions{}), "");
+  TrackerOptions early;
+  early.recovery.retrain_after_partial = early.recovery.retrain_after - 1;
+  EXPECT_NE(message(early).find("retrain_after_partial"), std::string::npos) << message(early);
+  TrackerOptions covered;
+  covered.regions.covered_correlation = 1.0f;
+  EXPECT_NE(message(covered).find("covered_correlation"), std::string::npos) << message(covered);
+  covered.regions.covered_correlation = NAN;
+  EXPECT_NE(message(covered).find("covered_correlation"), std::string::npos) << message(covered);
+}
+
 TEST(LossCheck, RegionsAreJudgedOneByOne) {
   ResidualStats stats;
   for (int i = 0; i < 8 * 300; ++i) {
