@@ -20,19 +20,39 @@ float region_correlation(const RegionSums& r, const RegionLossOptions& options) 
   return static_cast<float>(std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0));
 }
 
-void match_regions(const ResidualStats& stats, const RegionLossOptions& options, TrackedFrame& frame) {
+RegionBaseline unseen_regions() {
+  RegionBaseline b;
+  b.fill(NAN);
+  return b;
+}
+
+RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
+                             const RegionBaseline& baseline, TrackedFrame& frame) {
+  RegionBaseline correlations = unseen_regions();
   frame.judged_regions = frame.mismatched_regions = 0;
   frame.worst_region_correlation = 1;
-  if (!options.enabled) return;
+  if (!options.enabled) return correlations;
   const bool side_panels = std::abs(frame.state[kRy]) <= options.side_panel_max_yaw_deg;
   for (int k = 0; k < kSfiRegions; ++k) {
     const int column = k % kSfiRegionColumns;
     if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
     const float c = region_correlation(stats.regions[k], options);
     if (std::isnan(c)) continue;
+    correlations[k] = c;
     ++frame.judged_regions;
-    frame.mismatched_regions += c < options.min_correlation;
+    // A sudden fall is an occluder too: light moves a region's correlation
+    // slowly (NaN baselines compare false).
+    frame.mismatched_regions += c < options.min_correlation || c < baseline[k] - options.max_drop;
     frame.worst_region_correlation = std::min(frame.worst_region_correlation, c);
+  }
+  return correlations;
+}
+
+void follow_regions(const RegionBaseline& correlations, const RegionLossOptions& options, RegionBaseline& baseline) {
+  for (int k = 0; k < kSfiRegions; ++k) {
+    if (std::isnan(correlations[k])) continue;
+    baseline[k] = std::isnan(baseline[k]) ? correlations[k]
+                                          : baseline[k] + options.baseline_rate * (correlations[k] - baseline[k]);
   }
 }
 

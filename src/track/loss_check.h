@@ -16,6 +16,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
+
 namespace face {
 
 // The correlation of x with x_ref over a region's valid pixels (1: x is x_ref
@@ -23,10 +25,22 @@ namespace face {
 // fewer than options.min_pixels pixels, or x_ref's std below options.min_contrast.
 float region_correlation(const RegionSums& sums, const RegionLossOptions& options);
 
+// Each region's correlation over a stream's recent trusted frames (an
+// exponential average); NaN where the region has not been judged yet.
+using RegionBaseline = std::array<float, kSfiRegions>;
+RegionBaseline unseen_regions();
+
 // judged_regions, mismatched_regions and worst_region_correlation of `frame`
 // (its state already set: the yaw decides whether the side panels are judged)
-// from SFI_1's statistics.
-void match_regions(const ResidualStats& stats, const RegionLossOptions& options, TrackedFrame& frame);
+// from SFI_1's statistics. A judged region mismatches below
+// options.min_correlation, or more than options.max_drop below its
+// `baseline`. Returns each region's correlation (NaN where not judged).
+RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
+                             const RegionBaseline& baseline, TrackedFrame& frame);
+
+// baseline ← baseline + options.baseline_rate·(correlations − baseline) where
+// both are known, the correlation where only it is: after a trusted frame.
+void follow_regions(const RegionBaseline& correlations, const RegionLossOptions& options, RegionBaseline& baseline);
 
 // rest_depth: tz of the state the stream was trained at, the scale the
 // depth limits are relative to.

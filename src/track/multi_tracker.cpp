@@ -281,7 +281,9 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     const SfiMatch m = match_of(results[i].stats, pixels);
     t.valid_fraction = m.valid_fraction;
     t.normalized_residual = m.normalized_residual;
-    match_regions(results[i].stats, options_.regions, t);
+    // A relocated frame is not compared with the baseline: the face may have changed.
+    const RegionBaseline correlations =
+        match_regions(results[i].stats, options_.regions, relocated_[i] ? unseen_regions() : st.regions, t);
     judge(s, t, relocated_[i]);
     t.relocated = relocated_[i] || redetected_[i];
     const bool in_place = t.success && !relocated_[i];
@@ -296,6 +298,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
     st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
+    if (st.trusted) follow_regions(correlations, options_.regions, st.regions);
     // Found in place and still unlike the reference as a whole (a cut, new
     // light): maybe the face has changed. Not asked of the regions: another
     // face in other light matched 2 of 4 of them (LossRecovery's cut);
@@ -398,6 +401,7 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
     st.trusted = false;  // the new reference is this frame's own
     st.motion.setZero();
     st.tracked_in_place = false;
+    st.regions = unseen_regions();
     ++st.retrains;
     out[i].retrained = true;
   }

@@ -21,9 +21,10 @@
 // track()/submit() wait for every model instead, as training inside them did.
 
 #include "backend/tracking_backend.h"
+#include "track/loss_check.h"
 #include "track/tracked_frame.h"
-#include "train/trained_face.h"
 #include "track/training_workers.h"
+#include "train/trained_face.h"
 
 #include <cmath>
 #include <exception>
@@ -140,6 +141,7 @@ class MultiTracker {
     int lost_run = 0;         // lost frames in a row
     bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match
+    RegionBaseline regions = unseen_regions();  // SFI_1's region correlations over its recent trusted frames
     int uniform_run = 0;      // the last of them in a row not partly covered (RecoveryOptions::retrain_after_partial)
     int retrains = 0;
     bool trusted = false;     // the last frame was trusted: its reference update is kept

@@ -32,6 +32,8 @@ void TrackerOptions::Check() const {
     fail("regions.min_update_correlation must be in [min_correlation, 1]");
   if (!(regions.covered_correlation > -1.0f && regions.covered_correlation < 1.0f))
     fail("regions.covered_correlation must be in (-1, 1)");
+  if (!(regions.max_drop > 0.0f)) fail("regions.max_drop must be positive");
+  if (!(regions.baseline_rate > 0.0f && regions.baseline_rate <= 1.0f)) fail("regions.baseline_rate must be in (0, 1]");
   if (!(regions.min_contrast >= 0.0f)) fail("regions.min_contrast must not be negative");
   if (!(regions.side_panel_max_yaw_deg >= 0.0f)) fail("regions.side_panel_max_yaw_deg must not be negative");
   if (regions.min_pixels < 2) fail("regions.min_pixels must be at least 2");

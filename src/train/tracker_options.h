@@ -36,6 +36,15 @@ struct RegionLossOptions {
   // at ≥ 0.45. A frame with a covered region beside matching ones is partly
   // hidden, which RecoveryOptions::retrain_after_partial is for.
   float covered_correlation = 0.3f;
+  // A region also mismatches when its correlation falls more than this below
+  // its own level over the last trusted frames (an exponential average at
+  // `baseline_rate` per frame): an occluder that the track partly follows
+  // takes well-matching regions from ~0.9 to 0.55–0.65 at once, light and
+  // expressions move them slowly. With it the procedural hard case marks 28
+  // of its 39 occluded frames lost instead of 21, with no other frame
+  // (docs/TRACKING.md, "Brightness rows by default").
+  float max_drop = 0.25f;
+  float baseline_rate = 0.1f;
   float min_contrast = 0.02f;      // x_ref std (grey levels / 255) below which noise decides a region's correlation: not judged
   int min_pixels = 50;             // valid pixels below which a region is not judged
   // Beyond this |yaw| SFI_1's side panels (its outer region columns, each half

@@ -146,14 +146,51 @@ TEST(LossCheck, RegionsAreJudgedOneByOne) {
     stats.add(region, x - ref, region == 5 ? 0.5f : ref);
   }
   TrackedFrame frame;
-  match_regions(stats, RegionLossOptions{}, frame);
+  const RegionBaseline seen = match_regions(stats, RegionLossOptions{}, unseen_regions(), frame);
   EXPECT_EQ(frame.judged_regions, kSfiRegions - 1);
   EXPECT_EQ(frame.mismatched_regions, 1);
   EXPECT_EQ(frame.worst_region_correlation, 0.0f);
+  EXPECT_TRUE(std::isnan(seen[5])) << "a region not judged has no correlation";
+  EXPECT_NEAR(seen[0], 1.0f, 1e-5f);
   RegionLossOptions off;
   off.enabled = false;
-  match_regions(stats, off, frame);
+  match_regions(stats, off, unseen_regions(), frame);
   EXPECT_EQ(frame.mismatched_regions, 0);
+}
+
+// A region that still correlates above min_correlation, but far less than
+// on the last trusted frames, mismatches (an occluder the track partly
+// follows); the same correlation held for a while does not (light).
+TEST(LossCheck, ASuddenFallOfARegionsCorrelationIsAMismatch) {
+  ResidualStats stats;
+  for (int i = 0; i < 8 * 300; ++i) {
+    const float ref = 0.5f + 0.1f * std::sin(0.37f * static_cast<float>(i));
+    // Region 2 half drowned in a pattern unrelated to x_ref.
+    const float other = i % kSfiRegions == 2 ? 0.13f * std::sin(1.91f * static_cast<float>(i) + 1.0f) : 0.0f;
+    stats.add(i % kSfiRegions, other, ref);
+  }
+  const RegionLossOptions options;
+  TrackedFrame frame;
+  const RegionBaseline now = match_regions(stats, options, unseen_regions(), frame);
+  ASSERT_GT(now[2], options.min_correlation);
+  ASSERT_LT(now[2], 1.0f - options.max_drop - 0.05f);
+  EXPECT_EQ(frame.mismatched_regions, 0) << "no baseline yet: judged by min_correlation alone";
+
+  RegionBaseline before = unseen_regions();
+  before.fill(1.0f);
+  match_regions(stats, options, before, frame);
+  EXPECT_EQ(frame.mismatched_regions, 1) << "region 2 fell from 1 to " << now[2];
+
+  // Followed over trusted frames, the baseline comes down to it (rate 0.1 a frame).
+  for (int f = 0; f < 40; ++f) follow_regions(now, options, before);
+  EXPECT_NEAR(before[2], now[2], 0.02f * (1.0f - now[2]));
+  match_regions(stats, options, before, frame);
+  EXPECT_EQ(frame.mismatched_regions, 0);
+
+  // An unseen region starts at its first correlation.
+  RegionBaseline fresh = unseen_regions();
+  follow_regions(now, options, fresh);
+  EXPECT_EQ(fresh[2], now[2]);
 }
 
 TEST(SfiRegions, GridCellsOfTheSfiRectangle) {
