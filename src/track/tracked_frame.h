@@ -37,7 +37,9 @@ struct TrackedFrame {
   int judged_regions = 0;
   int mismatched_regions = 0;
   float worst_region_correlation = 1;
-  bool relocated = false;         // this frame started from a re-detected face
+  // This frame started from a re-detected face: after a loss, or on the
+  // frame after such a relocation (MultiTracker's redetect).
+  bool relocated = false;
   bool retrained = false;         // G and x_ref were learned again on this frame
 };
 
