@@ -14,26 +14,32 @@ layout(set = 0, binding = FACE_BINDING_BIAS) uniform samplerBuffer bias;
 layout(set = 0, binding = FACE_BINDING_PARTIALS, std430) writeonly buffer Partials { vec4 partials[]; };
 layout(set = 0, binding = FACE_BINDING_DELTAS, std430) writeonly buffer Deltas { vec4 deltas[]; };
 
-shared vec4 block_scratch[gl_WorkGroupSize.x * MAX_OUT_VEC4];
+#define SUM_CHUNK (MAX_OUT_VEC4 < FACE_SUM_CHUNK_VEC4 ? MAX_OUT_VEC4 : FACE_SUM_CHUNK_VEC4)
+shared vec4 block_scratch[gl_WorkGroupSize.x * SUM_CHUNK];
 
-// Leaves the workgroup's sum in lane 0's `acc`.
+// Leaves the workgroup's sum in lane 0's `acc`, SUM_CHUNK vec4 at a time.
 void block_sum(inout vec4 acc[MAX_OUT_VEC4]) {
   const uint lane = gl_LocalInvocationID.x;
   const uint ways = min(REDUCE_WAYS, gl_WorkGroupSize.x);
-  for (uint k = 0u; k < OUT_VEC4; ++k) block_scratch[lane * OUT_VEC4 + k] = acc[k];
-  // Orders every lane's scratch writes before the first level reads them.
-  barrier();
-  if (lane < ways) {
-    for (uint other = lane + ways; other < gl_WorkGroupSize.x; other += ways) {
-      for (uint k = 0u; k < OUT_VEC4; ++k) acc[k] += block_scratch[other * OUT_VEC4 + k];
+  for (uint first = 0u; first < OUT_VEC4; first += SUM_CHUNK) {
+    const uint n = min(SUM_CHUNK, OUT_VEC4 - first);
+    // Orders the last chunk's reads before this chunk's writes.
+    barrier();
+    for (uint k = 0u; k < n; ++k) block_scratch[lane * SUM_CHUNK + k] = acc[first + k];
+    // Orders every lane's scratch writes before the first level reads them.
+    barrier();
+    if (lane < ways) {
+      for (uint other = lane + ways; other < gl_WorkGroupSize.x; other += ways) {
+        for (uint k = 0u; k < n; ++k) acc[first + k] += block_scratch[other * SUM_CHUNK + k];
+      }
+      for (uint k = 0u; k < n; ++k) block_scratch[lane * SUM_CHUNK + k] = acc[first + k];
     }
-    for (uint k = 0u; k < OUT_VEC4; ++k) block_scratch[lane * OUT_VEC4 + k] = acc[k];
-  }
-  // Orders the first level's scratch writes before lane 0 reads them.
-  barrier();
-  if (lane == 0u) {
-    for (uint other = 1u; other < ways; ++other) {
-      for (uint k = 0u; k < OUT_VEC4; ++k) acc[k] += block_scratch[other * OUT_VEC4 + k];
+    // Orders the first level's scratch writes before lane 0 reads them.
+    barrier();
+    if (lane == 0u) {
+      for (uint other = 1u; other < ways; ++other) {
+        for (uint k = 0u; k < n; ++k) acc[first + k] += block_scratch[other * SUM_CHUNK + k];
+      }
     }
   }
 }

@@ -122,20 +122,24 @@
 // FaceBatchEntry::flags.
 #define FACE_BATCH_COMMIT 1u  // the candidate references become the references (commit.comp)
 
-// A pixel's column, row, loss-test region (sfi/sfi_regions.h) and patch in one 32-bit word.
+// A pixel's column, row, loss-test cell (sfi/sfi_regions.h) and patch in one 32-bit word.
 #define FACE_PIXEL_COL_BITS 8u
 #define FACE_PIXEL_ROW_BITS 8u
-#define FACE_PIXEL_REGION_BITS 3u
-#define FACE_PIXEL_PATCH_SHIFT (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS + FACE_PIXEL_REGION_BITS)
+#define FACE_PIXEL_CELL_BITS 5u
+#define FACE_PIXEL_PATCH_SHIFT (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS + FACE_PIXEL_CELL_BITS)
 
 // The statistics record (stats.comp), FACE_STATS_VEC4 vec4 per slot: vec4 0
 // is (valid, Σ(x−x_ref)², Σx_ref, Σx_ref²) over the valid pixels; then, for
-// each of the FACE_STATS_REGIONS regions r and each of its sums s (valid,
+// each of the FACE_STATS_CELLS cells c and each of its sums s (valid,
 // Σe, Σe², Σx_ref, Σx_ref², Σe·x_ref with e = x − x_ref: RegionSums' order),
-// float 4 + 8·s + r: regions 0–3 in one vec4, 4–7 in the next.
-#define FACE_STATS_REGIONS 8u
+// float 4 + FACE_STATS_CELLS·s + c: cells 0–3 in one vec4, 4–7 in the next, ...
+#define FACE_STATS_CELLS 32u
 #define FACE_STATS_REGION_SUMS 6u
-#define FACE_STATS_VEC4 (1u + FACE_STATS_REGION_SUMS * FACE_STATS_REGIONS / 4u)
+#define FACE_STATS_VEC4 (1u + FACE_STATS_REGION_SUMS * FACE_STATS_CELLS / 4u)
+// block_sum.glsl adds up at most this many vec4 per lane at a time, so that
+// its shared memory stays 16·FACE_SUM_CHUNK_VEC4 bytes per lane however
+// large the record (stats.comp's 49 vec4 would take 100 KB at 128 lanes).
+#define FACE_SUM_CHUNK_VEC4 13u
 
 #ifdef __cplusplus
 #include <bit>
@@ -155,8 +159,8 @@ static_assert(model_texels(3) == 1 && model_texels(4) == 2 && model_texels(6) ==
 static_assert(model_texels(4, 2) == 3 && model_texels(5, 2) == 4 && model_texels(6, 2) == 4 && model_texels(3, 2) == 2);
 
 // The word of FACE_BINDING_PIXELS: col | row << 8 | region << 16 | patch << 19.
-constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t region, std::uint32_t patch) {
-  return col | row << FACE_PIXEL_COL_BITS | region << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS) |
+constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t cell, std::uint32_t patch) {
+  return col | row << FACE_PIXEL_COL_BITS | cell << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS) |
          patch << FACE_PIXEL_PATCH_SHIFT;
 }
 

@@ -81,10 +81,10 @@ float sample_pixel(Slot s, uint slot, uint pixel, out bool valid) {
   return valid ? value : 0.0;
 }
 
-// The loss-test region of SFI pixel `pixel` (sfi/sfi_regions.h).
-uint pixel_region(uint pixel) {
+// The loss-test cell of SFI pixel `pixel` (sfi/sfi_regions.h).
+uint pixel_cell(uint pixel) {
   const uint word = texelFetch(pixel_words, int(pixel)).r;
-  return (word >> (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS)) & ((1u << FACE_PIXEL_REGION_BITS) - 1u);
+  return (word >> (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS)) & ((1u << FACE_PIXEL_CELL_BITS) - 1u);
 }
 
 // The contiguous pixel range [begin, end) of workgroup `block` out of `blocks`.

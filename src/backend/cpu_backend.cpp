@@ -20,7 +20,7 @@ void check_batch(std::size_t streams, std::size_t maps, std::size_t outputs, con
 CpuBackend::CpuBackend(std::shared_ptr<const SfiLayouts> layouts, const CpuBackendOptions& options)
     : layouts_(std::move(layouts)), simd_(options.resolved_simd()), pool_(options.resolved_threads()) {
   if (!layouts_) throw std::invalid_argument("the CPU backend needs the SFI layouts");
-  for (int k = 0; k < kSfiKindCount; ++k) regions_[k] = sfi_regions(layouts_->layout[k]);
+  for (int k = 0; k < kSfiKindCount; ++k) cells_[k] = sfi_cells(layouts_->layout[k]);
   scratch_.resize(static_cast<std::size_t>(pool_.workers()));
 }
 
@@ -127,11 +127,11 @@ void CpuBackend::solve_one(const Stream& s, StageModel which, const PatchMaps& m
 ResidualStats CpuBackend::stats_one(const Stream& s, SfiKind sfi, const PatchMaps& maps, Scratch& scratch) const {
   check_uses(s, sfi);
   const auto& reference = s.face.reference[static_cast<int>(sfi)];
-  const std::vector<std::uint8_t>& regions = regions_[static_cast<int>(sfi)];
+  const std::vector<std::uint8_t>& cells = cells_[static_cast<int>(sfi)];
   sample(s, sfi, maps, scratch);
   ResidualStats out;
   for (size_t k = 0; k < reference.size(); ++k)
-    if (scratch.valid[k]) out.add(regions[k], scratch.sample[k] - reference[k], reference[k]);
+    if (scratch.valid[k]) out.add(cells[k], scratch.sample[k] - reference[k], reference[k]);
   return out;
 }
 

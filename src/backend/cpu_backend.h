@@ -87,7 +87,7 @@ class CpuBackend final : public TrackingBackend {
   void for_each_item(std::size_t count, const Body& body);
 
   std::shared_ptr<const SfiLayouts> layouts_;
-  std::array<std::vector<std::uint8_t>, kSfiKindCount> regions_;  // sfi_regions of each layout
+  std::array<std::vector<std::uint8_t>, kSfiKindCount> cells_;  // sfi_cells of each layout
   bool simd_;
   std::vector<Stream> streams_;
   std::vector<Scratch> scratch_;

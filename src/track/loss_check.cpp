@@ -20,6 +20,48 @@ float region_correlation(const RegionSums& r, const RegionLossOptions& options) 
   return static_cast<float>(std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0));
 }
 
+RegionSums region_sums(const ResidualStats& stats, int region) {
+  RegionSums out;
+  for (int k = 0; k < kCellsPerRegion; ++k) {
+    const RegionSums& c = stats.cells[static_cast<std::size_t>(cell_of_region(region, k))];
+    out.valid += c.valid;
+    out.residual += c.residual;
+    out.residual_sq += c.residual_sq;
+    out.reference += c.reference;
+    out.reference_sq += c.reference_sq;
+    out.residual_reference += c.residual_reference;
+  }
+  return out;
+}
+
+float pooled_region_correlation(const ResidualStats& stats, int region, const RegionLossOptions& options) {
+  double pixels = 0, weight = 0, weighted = 0;
+  for (int k = 0; k < kCellsPerRegion; ++k) {
+    const RegionSums& r = stats.cells[static_cast<std::size_t>(cell_of_region(region, k))];
+    if (r.valid < 2) continue;
+    const double n = r.valid;
+    const double mean_ref = r.reference / n, mean_e = r.residual / n;
+    const double var_ref = r.reference_sq / n - mean_ref * mean_ref;
+    if (!(var_ref > 0)) continue;
+    const double var_e = std::max(r.residual_sq / n - mean_e * mean_e, 0.0);
+    const double cov_e_ref = r.residual_reference / n - mean_e * mean_ref;
+    const double var_x = var_ref + 2 * cov_e_ref + var_e;
+    // x flat over the cell (a uniform occluder): no correlation.
+    const double c = var_x > 1e-12 ? std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0) : 0.0;
+    pixels += n;
+    weight += n * var_ref;
+    weighted += n * var_ref * c;
+  }
+  if (pixels < options.min_pixels) return NAN;
+  const double contrast = static_cast<double>(options.min_contrast);
+  if (!(weight / pixels >= contrast * contrast)) return NAN;
+  // The region as one: where its cells are flat, their noise decides their
+  // correlations, and the structure between them is what matches.
+  const float whole = region_correlation(region_sums(stats, region), options);
+  const auto cells = static_cast<float>(weighted / weight);
+  return std::isnan(whole) ? cells : std::max(whole, cells);
+}
+
 RegionBaseline unseen_regions() {
   RegionBaseline b;
   b.fill(NAN);
@@ -36,13 +78,14 @@ RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions
   for (int k = 0; k < kSfiRegions; ++k) {
     const int column = k % kSfiRegionColumns;
     if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
-    const float c = region_correlation(stats.regions[k], options);
+    const float c = pooled_region_correlation(stats, k, options);
     if (std::isnan(c)) continue;
-    correlations[k] = c;
+    // The sudden-fall test watches the region as one, whose correlation
+    // noise moves least; light moves it slowly (NaN baselines compare false).
+    const float whole = region_correlation(region_sums(stats, k), options);
+    correlations[k] = whole;
     ++frame.judged_regions;
-    // A sudden fall is an occluder too: light moves a region's correlation
-    // slowly (NaN baselines compare false).
-    frame.mismatched_regions += c < options.min_correlation || c < baseline[k] - options.max_drop;
+    frame.mismatched_regions += c < options.min_correlation || whole < baseline[k] - options.max_drop;
     frame.worst_region_correlation = std::min(frame.worst_region_correlation, c);
   }
   return correlations;

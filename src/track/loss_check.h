@@ -20,10 +20,24 @@
 
 namespace face {
 
-// The correlation of x with x_ref over a region's valid pixels (1: x is x_ref
-// under some gain > 0 and offset), or NaN where the region is not judged:
+// The correlation of x with x_ref over a cell's or region's valid pixels (1:
+// x is x_ref under some gain > 0 and offset), or NaN where it is not judged:
 // fewer than options.min_pixels pixels, or x_ref's std below options.min_contrast.
 float region_correlation(const RegionSums& sums, const RegionLossOptions& options);
+
+// Region `region`'s sums: its cells' added up.
+RegionSums region_sums(const ResidualStats& stats, int region);
+
+// How well region `region` of SFI_1 matches, light allowed for: the larger of
+// its correlation as one (region_correlation of region_sums) and its cells'
+// correlations averaged, each cell with a gain and offset of its own and
+// weighted by its pixels times x_ref's variance there (sfi/sfi_regions.h).
+// A gradient of light across the region (a side light) keeps the cells' near
+// 1 where the whole region's fell to 0.3–0.5; where the cells are flat,
+// noise decides theirs and the region as one still matches; an occluder
+// takes both down. NaN where not judged: fewer than options.min_pixels
+// pixels, or a mean x_ref variance in the cells below options.min_contrast².
+float pooled_region_correlation(const ResidualStats& stats, int region, const RegionLossOptions& options);
 
 // Each region's correlation over a stream's recent trusted frames (an
 // exponential average); NaN where the region has not been judged yet.
@@ -32,9 +46,11 @@ RegionBaseline unseen_regions();
 
 // judged_regions, mismatched_regions and worst_region_correlation of `frame`
 // (its state already set: the yaw decides whether the side panels are judged)
-// from SFI_1's statistics. A judged region mismatches below
-// options.min_correlation, or more than options.max_drop below its
-// `baseline`. Returns each region's correlation (NaN where not judged).
+// from SFI_1's statistics. A judged region mismatches when its
+// pooled_region_correlation is below options.min_correlation, or when its
+// correlation as one (region_correlation of region_sums) is more than
+// options.max_drop below its `baseline`. Returns the latter for each region
+// (NaN where not judged), what the baseline follows.
 RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
                              const RegionBaseline& baseline, TrackedFrame& frame);
 

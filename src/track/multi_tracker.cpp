@@ -298,6 +298,8 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
     st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
+    // Kept through a loss: the frames under an occluder are judged against
+    // the regions' level before it.
     if (st.trusted) follow_regions(correlations, options_.regions, st.regions);
     // Found in place and still unlike the reference as a whole (a cut, new
     // light): maybe the face has changed. Not asked of the regions: another

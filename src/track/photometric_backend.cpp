@@ -80,10 +80,10 @@ void PhotometricCpuBackend::residual_stats(SfiKind sfi, std::span<const int> str
     const Stream& s = stream(streams[i]);
     const std::vector<float>& r = residual(s, sfi, *maps[i], options_.stats);
     const std::vector<float>& reference = s.face.reference[static_cast<int>(sfi)];
-    const std::vector<std::uint8_t> regions = sfi_regions((*layouts_)[sfi]);
+    const std::vector<std::uint8_t> cells = sfi_cells((*layouts_)[sfi]);
     ResidualStats out;
     for (std::size_t k = 0; k < r.size(); ++k)
-      if (valid_[k]) out.add(regions[k], r[k], reference[k]);
+      if (valid_[k]) out.add(cells[k], r[k], reference[k]);
     stats[i] = out;
   }
 }

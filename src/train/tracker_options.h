@@ -38,10 +38,9 @@ struct RegionLossOptions {
   float covered_correlation = 0.3f;
   // A region also mismatches when its correlation falls more than this below
   // its own level over the last trusted frames (an exponential average at
-  // `baseline_rate` per frame): an occluder that the track partly follows
-  // takes well-matching regions from ~0.9 to 0.55–0.65 at once, light and
-  // expressions move them slowly. With it the procedural hard case marks 28
-  // of its 39 occluded frames lost instead of 21, with no other frame
+  // `baseline_rate` per frame; started again after a retrain): an
+  // occluder that the track partly follows takes well-matching regions from
+  // ~0.9 to 0.55–0.65 at once, light and expressions move them slowly
   // (docs/TRACKING.md, "Brightness rows by default").
   float max_drop = 0.25f;
   float baseline_rate = 0.1f;

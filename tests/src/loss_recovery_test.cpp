@@ -90,7 +90,7 @@ RegionSums sums_of(const std::function<float(float, int)>& x_of, float spread, i
     const float ref = 0.5f + spread * std::sin(0.37f * static_cast<float>(i));
     stats.add(0, x_of(ref, i) - ref, ref);
   }
-  return stats.regions[0];
+  return stats.cells[0];
 }
 
 TEST(LossCheck, RegionCorrelationKeepsLightAndLosesAnOccluder) {
@@ -140,18 +140,17 @@ TEST(LossCheck, RegionsAreJudgedOneByOne) {
   ResidualStats stats;
   for (int i = 0; i < 8 * 300; ++i) {
     const int region = i % kSfiRegions;
+    const int cell = cell_of_region(region, (i / kSfiRegions) % kCellsPerRegion);
     const float ref = 0.5f + 0.1f * std::sin(0.37f * static_cast<float>(i));
     // Region 3 hidden by a flat occluder, region 5 too flat to judge, the rest lit 30% brighter.
     const float x = region == 3 ? 0.2f : 1.3f * ref;
-    stats.add(region, x - ref, region == 5 ? 0.5f : ref);
+    stats.add(cell, x - ref, region == 5 ? 0.5f : ref);
   }
   TrackedFrame frame;
-  const RegionBaseline seen = match_regions(stats, RegionLossOptions{}, unseen_regions(), frame);
+  match_regions(stats, RegionLossOptions{}, unseen_regions(), frame);
   EXPECT_EQ(frame.judged_regions, kSfiRegions - 1);
   EXPECT_EQ(frame.mismatched_regions, 1);
   EXPECT_EQ(frame.worst_region_correlation, 0.0f);
-  EXPECT_TRUE(std::isnan(seen[5])) << "a region not judged has no correlation";
-  EXPECT_NEAR(seen[0], 1.0f, 1e-5f);
   RegionLossOptions off;
   off.enabled = false;
   match_regions(stats, off, unseen_regions(), frame);
@@ -165,9 +164,11 @@ TEST(LossCheck, ASuddenFallOfARegionsCorrelationIsAMismatch) {
   ResidualStats stats;
   for (int i = 0; i < 8 * 300; ++i) {
     const float ref = 0.5f + 0.1f * std::sin(0.37f * static_cast<float>(i));
-    // Region 2 half drowned in a pattern unrelated to x_ref.
-    const float other = i % kSfiRegions == 2 ? 0.13f * std::sin(1.91f * static_cast<float>(i) + 1.0f) : 0.0f;
-    stats.add(i % kSfiRegions, other, ref);
+    // Region 2 half drowned in a pattern unrelated to x_ref (a fixed pseudo-random one).
+    const auto hash = static_cast<std::uint32_t>(i) * 2654435761u;
+    const float unrelated = static_cast<float>(hash >> 8) / static_cast<float>(1u << 24) * 2.0f - 1.0f;
+    const float other = i % kSfiRegions == 2 ? 0.13f * unrelated : 0.0f;
+    stats.add(cell_of_region(i % kSfiRegions, (i / kSfiRegions) % kCellsPerRegion), other, ref);
   }
   const RegionLossOptions options;
   TrackedFrame frame;
@@ -193,18 +194,60 @@ TEST(LossCheck, ASuddenFallOfARegionsCorrelationIsAMismatch) {
   EXPECT_EQ(fresh[2], now[2]);
 }
 
+// A gradient of light across a region (each cell another gain and offset, as
+// a side light gives) keeps it matching: each cell has a gain and offset of
+// its own. One gain and offset for the whole region would read it as a
+// mismatch. A flat occluder over part of the region still breaks it.
+TEST(LossCheck, AGradientOfLightAcrossARegionKeepsItMatching) {
+  const RegionLossOptions options;
+  auto region_stats = [](auto&& x_of) {
+    ResidualStats stats;
+    for (int i = 0; i < 4 * 300; ++i) {
+      const int k = i % kCellsPerRegion;
+      const float ref = 0.5f + 0.07f * std::sin(0.37f * static_cast<float>(i));
+      stats.add(cell_of_region(1, k), x_of(ref, k) - ref, ref);
+    }
+    return stats;
+  };
+  // Darker to the left, brighter to the right: gains 0.6 .. 1.3, offsets 0 .. 0.3.
+  const ResidualStats lit = region_stats([](float ref, int k) {
+    const auto step = static_cast<float>(k);
+    return (0.6f + 0.23f * step) * ref + 0.1f * step;
+  });
+  RegionSums whole;  // the region's sums as one cell
+  for (int k = 0; k < kCellsPerRegion; ++k) {
+    const RegionSums& c = lit.cells[static_cast<std::size_t>(cell_of_region(1, k))];
+    whole.valid += c.valid, whole.residual += c.residual, whole.residual_sq += c.residual_sq;
+    whole.reference += c.reference, whole.reference_sq += c.reference_sq, whole.residual_reference += c.residual_reference;
+  }
+  EXPECT_LT(region_correlation(whole, options), options.min_correlation) << "one gain for the region: a mismatch";
+  EXPECT_GT(pooled_region_correlation(lit, 1, options), 0.999f);
+  // A flat occluder over two of the four cells.
+  const ResidualStats covered = region_stats([](float ref, int k) { return k < 2 ? 0.3f : ref; });
+  EXPECT_NEAR(pooled_region_correlation(covered, 1, options), 0.5f, 0.01f);
+  const ResidualStats mostly = region_stats([](float ref, int k) { return k < 3 ? 0.3f : ref; });
+  EXPECT_LT(pooled_region_correlation(mostly, 1, options), options.min_correlation);
+  EXPECT_TRUE(std::isnan(pooled_region_correlation(lit, 2, options))) << "a region without pixels is not judged";
+}
+
 TEST(SfiRegions, GridCellsOfTheSfiRectangle) {
   const SfiLayout& pose = (*layouts())[SfiKind::kPose];
   std::vector<int> count(kSfiRegions, 0);
   for (int i = 0; i < pose.pixel_count(); ++i) {
-    const int r = sfi_region(pose, i);
-    ASSERT_GE(r, 0);
-    ASSERT_LT(r, kSfiRegions);
+    const int c = sfi_cell(pose, i);
+    ASSERT_GE(c, 0);
+    ASSERT_LT(c, kSfiCells);
+    EXPECT_EQ(c % kSfiCellColumns, static_cast<int>(pose.col[i]) * kSfiCellColumns / pose.width);
+    EXPECT_EQ(c / kSfiCellColumns, static_cast<int>(pose.row[i]) * kSfiCellRows / pose.height);
+    const int r = region_of_cell(c);
     EXPECT_EQ(r % kSfiRegionColumns, static_cast<int>(pose.col[i]) * kSfiRegionColumns / pose.width);
     EXPECT_EQ(r / kSfiRegionColumns, static_cast<int>(pose.row[i]) * kSfiRegionRows / pose.height);
     ++count[r];
   }
-  for (int r = 0; r < kSfiRegions; ++r) EXPECT_GT(count[r], 200) << "region " << r << " covers part of the face";
+  for (int r = 0; r < kSfiRegions; ++r) {
+    EXPECT_GT(count[r], 200) << "region " << r << " covers part of the face";
+    for (int k = 0; k < kCellsPerRegion; ++k) EXPECT_EQ(region_of_cell(cell_of_region(r, k)), r);
+  }
 }
 
 // An occluder 80% of the face wide crosses it. Without a detector the
@@ -483,7 +526,8 @@ TEST(LossRecovery, NumericFaultKeepsTheLastGoodStateAndRecovers) {
       EXPECT_TRUE(tracker.state(0).allFinite());
       EXPECT_EQ(tracker.state(0), before) << "the state must fall back to where the frame started";
     } else {
-      EXPECT_TRUE(t.success) << "frame " << f;
+      EXPECT_TRUE(t.success) << "frame " << f << ": " << to_string(t.loss) << ", worst region "
+                             << t.worst_region_correlation << ", residual " << t.normalized_residual;
       // Frame 7 starts from frame 5's state: two frames of motion to catch up.
       EXPECT_LT(testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f)), 0.02) << "frame " << f;
     }

@@ -13,16 +13,16 @@
 namespace face::vulkan {
 
 ResidualStats stats_record(const float* record) {
-  static_assert(FACE_STATS_REGIONS == kSfiRegions && FACE_STATS_REGION_SUMS == kRegionSumCount,
-                "the statistics record must hold RegionSums of every region");
+  static_assert(FACE_STATS_CELLS == kSfiCells && FACE_STATS_REGION_SUMS == kRegionSumCount,
+                "the statistics record must hold RegionSums of every cell");
   ResidualStats out;
   out.valid = static_cast<int>(std::lround(record[0]));
   out.residual_sq = record[1];
   out.reference_sum = record[2];
   out.reference_sq = record[3];
-  for (int r = 0; r < kSfiRegions; ++r) {
-    auto sum = [&](int s) { return static_cast<double>(record[4 + 8 * s + r]); };
-    out.regions[r] = {sum(0), sum(1), sum(2), sum(3), sum(4), sum(5)};
+  for (int c = 0; c < kSfiCells; ++c) {
+    auto sum = [&](int s) { return static_cast<double>(record[4 + kSfiCells * s + c]); };
+    out.cells[c] = {sum(0), sum(1), sum(2), sum(3), sum(4), sum(5)};
   }
   return out;
 }

@@ -27,12 +27,12 @@ std::vector<float> model_rows(const StageShape& shape, const LinearStage& stage,
 
 // FACE_BINDING_PIXELS: one word per pixel.
 std::vector<std::uint32_t> pixel_words(const SfiLayout& layout) {
-  static_assert(kSfiRegions <= (1 << FACE_PIXEL_REGION_BITS), "a region index must fit its bits of the pixel word");
-  const std::vector<std::uint8_t> regions = sfi_regions(layout);
+  static_assert(kSfiCells <= (1 << FACE_PIXEL_CELL_BITS), "a cell index must fit its bits of the pixel word");
+  const std::vector<std::uint8_t> cells = sfi_cells(layout);
   std::vector<std::uint32_t> out(layout.pixel_count());
   for (int i = 0; i < layout.pixel_count(); ++i)
     out[i] = shaders::face_pixel(static_cast<std::uint32_t>(layout.col[i]), static_cast<std::uint32_t>(layout.row[i]),
-                                 regions[i], static_cast<std::uint32_t>(layout.patch_of_pixel[i]));
+                                 cells[i], static_cast<std::uint32_t>(layout.patch_of_pixel[i]));
   return out;
 }
 

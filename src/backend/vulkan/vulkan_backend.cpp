@@ -41,9 +41,9 @@ std::uint32_t choose_workgroup_size(const VulkanBackendOptions& options, const v
   const std::uint32_t wanted =
       options.workgroup_size ? options.workgroup_size : (device.quirks().is_software_rasterizer ? 8u : 128u);
   const VkPhysicalDeviceLimits& limits = device.limits();
-  // block_sum.glsl keeps FACE_STATS_VEC4 vec4 (stats.comp's, the most) per invocation in shared memory.
+  // block_sum.glsl keeps up to FACE_SUM_CHUNK_VEC4 vec4 per invocation in shared memory.
   const std::uint32_t most = std::min({limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations,
-                                       limits.maxComputeSharedMemorySize / (16u * FACE_STATS_VEC4)});
+                                       limits.maxComputeSharedMemorySize / (16u * FACE_SUM_CHUNK_VEC4)});
   if (wanted > most)
     vkc::fail(vkc::ErrorKind::kUnsupported, "workgroup size " + std::to_string(wanted) + " exceeds the device's " +
                                                 std::to_string(most));
