@@ -26,15 +26,13 @@ void main() {
     const float ref = reference_at(s, i);
     const float e = x - ref;
     acc[0] += valid ? vec4(1.0, e * e, ref, ref * ref) : vec4(0.0);
-    // The pixel's cell one-hot over each group of four cells (zero when
-    // invalid). Every accumulator is indexed statically, so that they stay
-    // in registers rather than in indexable memory.
-    const uint cell = valid ? pixel_cell(i) : FACE_STATS_CELLS;
+    // The pixel's cell, one-hot in its group of four (zero when invalid):
+    // only that group's six accumulators change.
+    const uint cell = pixel_cell(i);
+    const uint group = cell / 4u;
+    const vec4 hot = valid ? vec4(equal(uvec4(cell % 4u), uvec4(0u, 1u, 2u, 3u))) : vec4(0.0);
     const float sums[FACE_STATS_REGION_SUMS] = float[](1.0, e, e * e, ref, ref * ref, e * ref);
-    for (uint g = 0u; g < FACE_STATS_CELLS / 4u; ++g) {
-      const vec4 hot = vec4(equal(uvec4(cell), uvec4(4u * g) + uvec4(0u, 1u, 2u, 3u)));
-      for (uint k = 0u; k < FACE_STATS_REGION_SUMS; ++k) acc[1u + (FACE_STATS_CELLS / 4u) * k + g] += hot * sums[k];
-    }
+    for (uint k = 0u; k < FACE_STATS_REGION_SUMS; ++k) acc[1u + (FACE_STATS_CELLS / 4u) * k + group] += hot * sums[k];
     if (TO_CANDIDATE) {
       precise float updated = pc.alpha * ref + (1.0 - pc.alpha) * x;
       candidate[s.stream * PIXEL_COUNT + i] = valid ? updated : ref;
