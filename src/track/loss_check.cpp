@@ -5,19 +5,64 @@
 
 namespace face {
 
-float region_correlation(const RegionSums& r, const RegionLossOptions& options) {
-  if (r.valid < options.min_pixels) return NAN;
+namespace {
+
+// x_ref's variance over a cell's or region's valid pixels, and the
+// correlation of x with it there (0 where x is flat: a uniform occluder).
+struct Match {
+  double variance = 0;
+  double correlation = 0;
+};
+Match match_of(const RegionSums& r) {
+  Match m;
+  if (r.valid < 2) return m;
   // With e = x − x_ref: var x = var x_ref + 2 cov(e, x_ref) + var e, cov(x, x_ref) = var x_ref + cov(e, x_ref).
   const double n = r.valid;
   const double mean_ref = r.reference / n, mean_e = r.residual / n;
-  const double var_ref = r.reference_sq / n - mean_ref * mean_ref;
-  if (!(var_ref >= static_cast<double>(options.min_contrast) * options.min_contrast) || var_ref <= 0) return NAN;
+  m.variance = std::max(r.reference_sq / n - mean_ref * mean_ref, 0.0);
   const double var_e = std::max(r.residual_sq / n - mean_e * mean_e, 0.0);
   const double cov_e_ref = r.residual_reference / n - mean_e * mean_ref;
-  const double var_x = var_ref + 2 * cov_e_ref + var_e;
-  // x flat over the region (a uniform occluder): no correlation.
-  if (!(var_x > 1e-12)) return 0.0f;
-  return static_cast<float>(std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0));
+  const double var_x = m.variance + 2 * cov_e_ref + var_e;
+  if (m.variance > 0 && var_x > 1e-12)
+    m.correlation = std::clamp((m.variance + cov_e_ref) / std::sqrt(var_x * m.variance), -1.0, 1.0);
+  return m;
+}
+
+bool contrasted(double variance, const RegionLossOptions& options) {
+  const double contrast = static_cast<double>(options.min_contrast);
+  return variance >= contrast * contrast && variance > 0;
+}
+
+// The region's correlation as one, and the pooled one (NaN where not judged).
+struct RegionCorrelations {
+  float whole = NAN;
+  float pooled = NAN;
+};
+RegionCorrelations correlations_of(const ResidualStats& stats, int region, const RegionLossOptions& options) {
+  RegionCorrelations out;
+  double pixels = 0, weight = 0, weighted = 0;
+  for (int k = 0; k < kCellsPerRegion; ++k) {
+    const RegionSums& cell = stats.cells[static_cast<std::size_t>(cell_of_region(region, k))];
+    const Match m = match_of(cell);
+    pixels += cell.valid;
+    weight += cell.valid * m.variance;
+    weighted += cell.valid * m.variance * m.correlation;
+  }
+  if (pixels < options.min_pixels || !contrasted(weight / pixels, options)) return out;
+  out.whole = region_correlation(region_sums(stats, region), options);
+  // Where the cells are flat, their noise decides their correlations, and
+  // the structure between them (the region as one) is what matches.
+  const auto cells = static_cast<float>(weighted / weight);
+  out.pooled = std::isnan(out.whole) ? cells : std::max(out.whole, cells);
+  return out;
+}
+
+}  // namespace
+
+float region_correlation(const RegionSums& r, const RegionLossOptions& options) {
+  if (r.valid < options.min_pixels) return NAN;
+  const Match m = match_of(r);
+  return contrasted(m.variance, options) ? static_cast<float>(m.correlation) : NAN;
 }
 
 RegionSums region_sums(const ResidualStats& stats, int region) {
@@ -35,31 +80,7 @@ RegionSums region_sums(const ResidualStats& stats, int region) {
 }
 
 float pooled_region_correlation(const ResidualStats& stats, int region, const RegionLossOptions& options) {
-  double pixels = 0, weight = 0, weighted = 0;
-  for (int k = 0; k < kCellsPerRegion; ++k) {
-    const RegionSums& r = stats.cells[static_cast<std::size_t>(cell_of_region(region, k))];
-    if (r.valid < 2) continue;
-    const double n = r.valid;
-    const double mean_ref = r.reference / n, mean_e = r.residual / n;
-    const double var_ref = r.reference_sq / n - mean_ref * mean_ref;
-    if (!(var_ref > 0)) continue;
-    const double var_e = std::max(r.residual_sq / n - mean_e * mean_e, 0.0);
-    const double cov_e_ref = r.residual_reference / n - mean_e * mean_ref;
-    const double var_x = var_ref + 2 * cov_e_ref + var_e;
-    // x flat over the cell (a uniform occluder): no correlation.
-    const double c = var_x > 1e-12 ? std::clamp((var_ref + cov_e_ref) / std::sqrt(var_x * var_ref), -1.0, 1.0) : 0.0;
-    pixels += n;
-    weight += n * var_ref;
-    weighted += n * var_ref * c;
-  }
-  if (pixels < options.min_pixels) return NAN;
-  const double contrast = static_cast<double>(options.min_contrast);
-  if (!(weight / pixels >= contrast * contrast)) return NAN;
-  // The region as one: where its cells are flat, their noise decides their
-  // correlations, and the structure between them is what matches.
-  const float whole = region_correlation(region_sums(stats, region), options);
-  const auto cells = static_cast<float>(weighted / weight);
-  return std::isnan(whole) ? cells : std::max(whole, cells);
+  return correlations_of(stats, region, options).pooled;
 }
 
 RegionBaseline unseen_regions() {
@@ -78,11 +99,12 @@ RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions
   for (int k = 0; k < kSfiRegions; ++k) {
     const int column = k % kSfiRegionColumns;
     if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
-    const float c = pooled_region_correlation(stats, k, options);
-    if (std::isnan(c)) continue;
+    const RegionCorrelations r = correlations_of(stats, k, options);
+    if (std::isnan(r.pooled)) continue;
+    const float c = r.pooled;
     // The sudden-fall test watches the region as one, whose correlation
     // noise moves least; light moves it slowly (NaN baselines compare false).
-    const float whole = region_correlation(region_sums(stats, k), options);
+    const float whole = r.whole;
     correlations[k] = whole;
     ++frame.judged_regions;
     frame.mismatched_regions += c < options.min_correlation || whole < baseline[k] - options.max_drop;
