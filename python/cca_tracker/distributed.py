@@ -215,8 +215,8 @@ def run(args):
     options = {"backend": args.backend, "device": args.device, "detector": args.detector,
                "relocate": args.relocate, "max_frames": args.frames, "variant": args.variant,
                "iterations": args.iterations, "alpha": args.alpha, "train_invariance": args.train_invariance,
-               "brightness_rows": args.photometric_train, "max_faces": args.max_faces, "detect_every": args.detect_every, "forget_after": args.forget_after,
-               "init_frames": args.init_frames}
+               "brightness_rows": args.photometric_train, "max_faces": args.max_faces,
+               "detect_every": args.detect_every, "forget_after": args.forget_after, "init_frames": args.init_frames}
     cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True,
                            dashboard_address=None) if args.local else None
     try:  # the summary is written whatever happens: it records what is on disk

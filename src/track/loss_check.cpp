@@ -101,14 +101,12 @@ RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions
     if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
     const RegionCorrelations r = correlations_of(stats, k, options);
     if (std::isnan(r.pooled)) continue;
-    const float c = r.pooled;
     // The sudden-fall test watches the region as one, whose correlation
     // noise moves least; light moves it slowly (NaN baselines compare false).
-    const float whole = r.whole;
-    correlations[k] = whole;
+    correlations[k] = r.whole;
     ++frame.judged_regions;
-    frame.mismatched_regions += c < options.min_correlation || whole < baseline[k] - options.max_drop;
-    frame.worst_region_correlation = std::min(frame.worst_region_correlation, c);
+    frame.mismatched_regions += r.pooled < options.min_correlation || r.whole < baseline[k] - options.max_drop;
+    frame.worst_region_correlation = std::min(frame.worst_region_correlation, r.pooled);
   }
   return correlations;
 }

@@ -179,29 +179,27 @@ void MultiTracker::compute_maps(SfiKind sfi, std::span<const int> which) {
 void MultiTracker::choose_starts(std::span<const StreamFrame> frames) {
   relocated_.assign(frames.size(), false);
   redetected_.assign(frames.size(), false);
+  // Starts stream frame i where the relocator finds the face; false where it has none or finds none.
+  auto detect = [&](std::size_t i, Stream& st) {
+    if (!relocator_) return false;
+    const std::optional<State> found = relocator_(frames[i].stream, frames[i].grey);
+    if (found) st.state = clamp_animation(*found);
+    return found.has_value();
+  };
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    const int s = frames[i].stream;
-    Stream& st = streams_[static_cast<std::size_t>(s)];
+    Stream& st = streams_[static_cast<std::size_t>(frames[i].stream)];
     if (st.lost_run == 0) {
-      if (!st.redetect) continue;
-      st.redetect = false;
-      st.redetected_from = st.state;
-      if (!relocator_) continue;
-      if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
-        st.state = clamp_animation(*found);
-        redetected_[i] = true;
+      if (st.redetect) {
+        st.redetect = false;
+        st.redetected_from = st.state;
+        redetected_[i] = detect(i, st);
       }
       continue;
     }
     // Where the last frames left the state is not to be trusted: an occluder
     // or a cut drags it anywhere. After hold_frames, follow it anyway.
     if (st.lost_run <= options_.recovery.hold_frames) st.state = st.last_good;
-    if (relocator_ && (st.lost_run - 1) % options_.recovery.relocate_every == 0) {
-      if (const std::optional<State> found = relocator_(s, frames[i].grey)) {
-        st.state = clamp_animation(*found);
-        relocated_[i] = true;
-      }
-    }
+    if ((st.lost_run - 1) % options_.recovery.relocate_every == 0) relocated_[i] = detect(i, st);
   }
 }
 
@@ -339,7 +337,6 @@ std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, 
 
 void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {
   Stream& st = streams_[s];
-  t.relocated = relocated;
   t.loss = assess_frame(t, options_, st.camera, st.frame_size, st.rest_depth);
   // After a loss of the whole face (a cut: every region mismatched), a
   // relocated face that matches region by region but not as a whole (another

@@ -33,8 +33,10 @@ struct RegionLossOptions {
   float min_update_correlation = 0.5f;
   // Below it a region is covered: an occluder takes a region's correlation to
   // about 0 (0.02–0.32 in the photo hard case), light and noise alone keep it
-  // at ≥ 0.45. A frame with a covered region beside matching ones is partly
-  // hidden, which RecoveryOptions::retrain_after_partial is for.
+  // at ≥ 0.45 (both measured with the region as one, before its cells; the
+  // pooled correlation judged now is at least that). A frame with a covered
+  // region beside matching ones is partly hidden, which
+  // RecoveryOptions::retrain_after_partial is for.
   float covered_correlation = 0.3f;
   // A region also mismatches when its correlation falls more than this below
   // its own level over the last trusted frames (an exponential average at

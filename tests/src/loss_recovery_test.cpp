@@ -214,13 +214,7 @@ TEST(LossCheck, AGradientOfLightAcrossARegionKeepsItMatching) {
     const auto step = static_cast<float>(k);
     return (0.6f + 0.23f * step) * ref + 0.1f * step;
   });
-  RegionSums whole;  // the region's sums as one cell
-  for (int k = 0; k < kCellsPerRegion; ++k) {
-    const RegionSums& c = lit.cells[static_cast<std::size_t>(cell_of_region(1, k))];
-    whole.valid += c.valid, whole.residual += c.residual, whole.residual_sq += c.residual_sq;
-    whole.reference += c.reference, whole.reference_sq += c.reference_sq, whole.residual_reference += c.residual_reference;
-  }
-  EXPECT_LT(region_correlation(whole, options), options.min_correlation) << "one gain for the region: a mismatch";
+  EXPECT_LT(region_correlation(region_sums(lit, 1), options), options.min_correlation) << "one gain for the region: a mismatch";
   EXPECT_GT(pooled_region_correlation(lit, 1, options), 0.999f);
   // A flat occluder over two of the four cells.
   const ResidualStats covered = region_stats([](float ref, int k) { return k < 2 ? 0.3f : ref; });
