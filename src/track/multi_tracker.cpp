@@ -83,9 +83,10 @@ void MultiTracker::start_training(int s, const State& b0, const cv::Mat& grey) {
   // The job owns copies of all it reads: the caller may reuse the frame's
   // memory, and the stream may move in streams_ meanwhile.
   st.training = workers_->queue([geometry = st.geometry, camera = st.camera, b0, grey = grey.clone(),
-                                 options = options_, layouts = layouts_, hook = training_hook_, s] {
+                                 options = options_, layouts = layouts_, hook = training_hook_,
+                                 s](TrainingScratch& scratch) {
     if (hook) hook(s);
-    return train_face(geometry, camera, b0, grey, options, *layouts);
+    return train_face(geometry, camera, b0, grey, options, *layouts, &scratch);
   });
 }
 

@@ -21,8 +21,8 @@ TrainingWorkers::~TrainingWorkers() {
   for (std::thread& t : threads_) t.join();
 }
 
-std::future<TrainedFace> TrainingWorkers::queue(std::function<TrainedFace()> job) {
-  std::packaged_task<TrainedFace()> task(std::move(job));
+std::future<TrainedFace> TrainingWorkers::queue(Job job) {
+  std::packaged_task<TrainedFace(TrainingScratch&)> task(std::move(job));
   std::future<TrainedFace> result = task.get_future();
   {
     const std::lock_guard lock(mutex_);
@@ -33,8 +33,9 @@ std::future<TrainedFace> TrainingWorkers::queue(std::function<TrainedFace()> job
 }
 
 void TrainingWorkers::thread_main() {
+  TrainingScratch scratch;  // the thread's, for every job it runs
   for (;;) {
-    std::packaged_task<TrainedFace()> task;
+    std::packaged_task<TrainedFace(TrainingScratch&)> task;
     {
       std::unique_lock lock(mutex_);
       queued_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
@@ -42,7 +43,7 @@ void TrainingWorkers::thread_main() {
       task = std::move(jobs_.front());
       jobs_.pop_front();
     }
-    task();  // what the job throws goes into its future
+    task(scratch);  // what the job throws goes into its future
   }
 }
 

@@ -26,8 +26,10 @@ class TrainingWorkers {
   TrainingWorkers(const TrainingWorkers&) = delete;
   TrainingWorkers& operator=(const TrainingWorkers&) = delete;
 
-  // `job` must own (or outlive the workers with) everything it reads.
-  std::future<TrainedFace> queue(std::function<TrainedFace()> job);
+  // `job` must own (or outlive the workers with) everything it reads. It is
+  // handed its thread's TrainingScratch, which outlives the job.
+  using Job = std::function<TrainedFace(TrainingScratch&)>;
+  std::future<TrainedFace> queue(Job job);
   int threads() const { return static_cast<int>(threads_.size()); }
 
  private:
@@ -35,7 +37,7 @@ class TrainingWorkers {
 
   std::mutex mutex_;
   std::condition_variable queued_;
-  std::deque<std::packaged_task<TrainedFace()>> jobs_;
+  std::deque<std::packaged_task<TrainedFace(TrainingScratch&)>> jobs_;
   bool stopping_ = false;
   std::vector<std::thread> threads_;  // last: started once the rest is set up
 };

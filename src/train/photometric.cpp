@@ -152,42 +152,78 @@ void projected_warp_residual(PhotometricBasis basis, const SfiPhotometry& photom
   project_out_brightness(basis, photometry, x_ref, valid, r);
 }
 
-Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
-                                         std::span<const float> x_ref, int count, unsigned seed) {
-  options.Check();
-  const std::size_t n = x_ref.size();
-  check_sizes(photometry, n, n, "x_ref");
-  std::vector<std::uint8_t> valid(n);
-  for (std::size_t i = 0; i < n; ++i) valid[i] = x_ref[i] != 0.0f;
+namespace {
+
+// One row's random brightness change: L(x) = (1 + g + s_u·u + s_v·v)·x + o,
+// gain and offset per band for kRegions ([0] otherwise).
+struct BrightnessChange {
+  std::array<float, 3> gain{}, offset{};
+  float slope_u = 0, slope_v = 0;
+
+  // L(x_ref[i]) − x_ref[i] at a sampled pixel.
+  float at(const PhotometricOptions& options, const SfiPhotometry& photometry, float x_ref, std::size_t i) const {
+    const int b = options.augment_basis == PhotometricBasis::kRegions ? band_of(photometry.u[i]) : 0;
+    const float change = gain[b] + slope_u * photometry.u[i] + slope_v * photometry.v[i];
+    return change * x_ref + offset[b];
+  }
+};
+
+std::vector<BrightnessChange> draw_changes(const PhotometricOptions& options, int count, unsigned seed) {
   std::mt19937 rng(seed);
   // Raw engine output, not std distributions: the same rows on every standard library.
   const auto uniform = [&](float bound) {
     return bound * (2.0f * static_cast<float>(rng() >> 8) / 16777216.0f - 1.0f);
   };
-  Eigen::MatrixXf rows = Eigen::MatrixXf::Zero(count, static_cast<Eigen::Index>(n));
+  const bool gradients = options.augment_basis == PhotometricBasis::kGradient;
+  std::vector<BrightnessChange> out(static_cast<std::size_t>(count));
+  for (BrightnessChange& c : out) {
+    for (int b = 0; b < 3; ++b) {
+      c.gain[b] = uniform(options.augment_gain);
+      c.offset[b] = uniform(options.augment_offset);
+    }
+    c.slope_u = gradients ? uniform(options.augment_gradient) : 0.0f;
+    c.slope_v = gradients ? uniform(options.augment_gradient) : 0.0f;
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                    std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> rows) {
+  options.Check();
+  const std::size_t n = x_ref.size();
+  check_sizes(photometry, n, n, "x_ref");
+  if (rows.cols() != static_cast<Eigen::Index>(n))
+    throw std::invalid_argument("brightness training rows: " + std::to_string(rows.cols()) + " columns for " +
+                                std::to_string(n) + " SFI pixels");
+  const int count = static_cast<int>(rows.rows());
+  const std::vector<BrightnessChange> changes = draw_changes(options, count, seed);
+  std::vector<std::uint8_t> valid(n);
+  for (std::size_t i = 0; i < n; ++i) valid[i] = x_ref[i] != 0.0f;
+  if (options.normalize == PhotometricBasis::kNone) {
+    // Column by column: `rows` is column-major, so each pixel's values are one run.
+    for (std::size_t i = 0; i < n; ++i) {
+      float* column = &rows(0, static_cast<Eigen::Index>(i));
+      for (int row = 0; row < count; ++row)
+        column[row] = valid[i] ? changes[static_cast<std::size_t>(row)].at(options, photometry, x_ref[i], i) : 0.0f;
+    }
+    return;
+  }
+  // The projection needs a whole row at a time.
   std::vector<float> r(n);
   for (int row = 0; row < count; ++row) {
-    std::array<float, 3> gain{}, offset{};  // per band for kRegions; [0] otherwise
-    for (int b = 0; b < 3; ++b) {
-      gain[b] = uniform(options.augment_gain);
-      offset[b] = uniform(options.augment_offset);
-    }
-    const bool gradients = options.augment_basis == PhotometricBasis::kGradient;
-    const float slope_u = gradients ? uniform(options.augment_gradient) : 0.0f;
-    const float slope_v = gradients ? uniform(options.augment_gradient) : 0.0f;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!valid[i]) {
-        r[i] = 0.0f;
-        continue;
-      }
-      const int b = options.augment_basis == PhotometricBasis::kRegions ? band_of(photometry.u[i]) : 0;
-      // L(x) = (1 + g + s_u·u + s_v·v)·x + o, so L(x) − x:
-      const float change = gain[b] + slope_u * photometry.u[i] + slope_v * photometry.v[i];
-      r[i] = change * x_ref[i] + offset[b];
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      r[i] = valid[i] ? changes[static_cast<std::size_t>(row)].at(options, photometry, x_ref[i], i) : 0.0f;
     project_out_brightness(options.normalize, photometry, x_ref, valid, r);
     rows.row(row) = Eigen::Map<const Eigen::RowVectorXf>(r.data(), static_cast<Eigen::Index>(n));
   }
+}
+
+Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                         std::span<const float> x_ref, int count, unsigned seed) {
+  Eigen::MatrixXf rows(count, static_cast<Eigen::Index>(x_ref.size()));
+  write_brightness_training_rows(options, photometry, x_ref, seed, rows);
   return rows;
 }
 
@@ -212,17 +248,13 @@ void BrightnessTraining::residual(const PatchMaps& maps, const GreyView& frame, 
   projected_warp_residual(options_.normalize, photometry_, *layout_, maps, frame, x_ref, x, valid, r);
 }
 
-void BrightnessTraining::append_rows(std::span<const float> x_ref, unsigned seed, Eigen::MatrixXf& inputs,
-                                     Eigen::MatrixXd& outputs) const {
-  if (options_.augment_states == 0) return;
-  if (inputs.cols() != static_cast<Eigen::Index>(x_ref.size()) || inputs.rows() != outputs.rows())
-    throw std::invalid_argument("brightness training rows: the training matrices disagree with x_ref");
-  const Eigen::MatrixXf rows = brightness_training_rows(options_, photometry_, x_ref, options_.augment_states, seed);
-  const Eigen::Index m = inputs.rows();
-  inputs.conservativeResize(m + rows.rows(), Eigen::NoChange);
-  inputs.bottomRows(rows.rows()) = rows;
-  outputs.conservativeResize(m + rows.rows(), Eigen::NoChange);
-  outputs.bottomRows(rows.rows()).setZero();
+int BrightnessTraining::rows() const { return options_.augment_states; }
+
+void BrightnessTraining::write_rows(std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> inputs) const {
+  if (inputs.rows() != rows())
+    throw std::invalid_argument("brightness training rows: room for " + std::to_string(inputs.rows()) + " rows, not " +
+                                std::to_string(rows()));
+  if (rows() > 0) write_brightness_training_rows(options_, photometry_, x_ref, seed, inputs);
 }
 
 }  // namespace face

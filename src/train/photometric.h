@@ -41,11 +41,15 @@ void projected_warp_residual(PhotometricBasis basis, const SfiPhotometry& photom
                              const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref,
                              std::span<float> x, std::span<std::uint8_t> valid, std::span<float> r);
 
-// `count` zero-target training rows, L(x_ref) − x_ref for random brightness
-// changes L of options.augment_basis within the augment_* ranges, at the
-// pixels where x_ref was sampled (x_ref ≠ 0: the warp leaves the others 0, and
-// a black pixel has no gain to change either); then projected as
-// options.normalize says, like every other training row. Deterministic for the seed.
+// Zero-target training rows, L(x_ref) − x_ref for random brightness changes
+// L of options.augment_basis within the augment_* ranges, at the pixels where
+// x_ref was sampled (x_ref ≠ 0: the warp leaves the others 0, and a black
+// pixel has no gain to change either); then projected as options.normalize
+// says, like every other training row. One per row of `rows` (x_ref.size()
+// columns), written in place; deterministic for the seed.
+void write_brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                    std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> rows);
+// The same `count` rows as a matrix of their own.
 Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
                                          std::span<const float> x_ref, int count, unsigned seed);
 
@@ -59,10 +63,12 @@ class BrightnessTraining {
   // warp_residual(layout, maps, frame, x_ref, x, r), then options.normalize projected out of r.
   void residual(const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref, std::span<float> x,
                 std::span<float> r) const;
-  // Appends options.augment_states rows of brightness_training_rows to
-  // `inputs`, with zero rows to `outputs`; nothing when augment_states is 0.
-  void append_rows(std::span<const float> x_ref, unsigned seed, Eigen::MatrixXf& inputs,
-                   Eigen::MatrixXd& outputs) const;
+  // The zero-target rows training adds per stage: options.augment_states.
+  int rows() const;
+  // Writes them (write_brightness_training_rows) into `inputs`, rows() rows
+  // of x_ref.size() columns: training makes room for them beside its states'
+  // rows, not a copy of its whole matrix.
+  void write_rows(std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> inputs) const;
 
  private:
   PhotometricOptions options_;

@@ -8,8 +8,11 @@
 namespace face {
 
 TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const State& b0,
-                       const cv::Mat& first_grey, const TrackerOptions& options, const SfiLayouts& layouts) {
+                       const cv::Mat& first_grey, const TrackerOptions& options, const SfiLayouts& layouts,
+                       TrainingScratch* scratch) {
   const auto start = std::chrono::steady_clock::now();
+  TrainingScratch own;
+  TrainingScratch& sets = scratch ? *scratch : own;
   const GreyView frame = grey_view(first_grey);
   TrainedFace out;
   PatchMaps maps;
@@ -26,12 +29,13 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
         throw std::invalid_argument(layout.name + ": only " + std::to_string(valid_count) + " of " + std::to_string(n) +
                                     " pixels of the initial face lie in the frame and face the camera");
     }
-    StageTrainingSet set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options);
-    LinearStage stage{spec.sfi, std::move(set.params), {}, {}};
+    StageTrainingSet& set = sets.per_sfi[static_cast<int>(spec.sfi)];
+    fill_stage_training_set(set, geometry, camera, b0, frame, spec, layout, reference, options);
+    LinearStage stage{spec.sfi, set.params, {}, {}};
     stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
     if (options.refinement.enabled()) {
-      set = stage_training_set(geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
-                               {options.refinement.scale, options.refinement.animation_scale});
+      fill_stage_training_set(set, geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
+                              {options.refinement.scale, options.refinement.animation_scale});
       cca::RegressionOptions regression = options.regression;
       regression.ridge = options.refinement.ridge;
       stage.refinement = cca::fit_regression(set.inputs, set.outputs, regression);

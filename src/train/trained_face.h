@@ -9,6 +9,7 @@
 #include "sfi/sfi_sampler.h"
 #include "train/stages.h"
 #include "train/tracker_options.h"
+#include "train/training_set.h"
 
 #include <opencv2/core.hpp>
 
@@ -35,8 +36,17 @@ struct TrainedFace {
   double training_seconds = 0;
 };
 
-// Throws std::invalid_argument when too little of the initial face can be sampled.
+// train_face's training matrices, kept for the next face: one set per SFI,
+// whose sizes repeat from face to face, so that a thread training many faces
+// allocates them (~40 MB that the OS zero-fills page by page) once, not per face.
+struct TrainingScratch {
+  std::array<StageTrainingSet, kSfiKindCount> per_sfi;
+};
+
+// Throws std::invalid_argument when too little of the initial face can be
+// sampled. Without `scratch` the matrices are the call's own.
 TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const State& b0,
-                       const cv::Mat& first_grey, const TrackerOptions& options, const SfiLayouts& layouts);
+                       const cv::Mat& first_grey, const TrackerOptions& options, const SfiLayouts& layouts,
+                       TrainingScratch* scratch = nullptr);
 
 }  // namespace face

@@ -16,11 +16,20 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
                                     const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
                                     std::span<const float> reference, const TrackerOptions& options,
                                     TrainingWarp warp, OwnRange own_range) {
+  StageTrainingSet out;
+  fill_stage_training_set(out, geometry, camera, b0, frame, spec, layout, reference, options, warp, own_range);
+  return out;
+}
+
+void fill_stage_training_set(StageTrainingSet& out, const FaceGeometry& geometry, const Camera& camera,
+                             const State& b0, const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
+                             std::span<const float> reference, const TrackerOptions& options, TrainingWarp warp,
+                             OwnRange own_range) {
   const int n = layout.pixel_count();
   if (static_cast<int>(reference.size()) != n)
     throw std::invalid_argument(layout.name + ": reference has " + std::to_string(reference.size()) +
                                 " entries, the layout " + std::to_string(n) + " pixels");
-  StageTrainingSet out;
+  out.params.clear();
   std::vector<State> deltas;
   for (ParamGroup group : {ParamGroup::kPose, ParamGroup::kLowerFace, ParamGroup::kUpperFace}) {
     const bool own = std::find(spec.groups.begin(), spec.groups.end(), group) != spec.groups.end();
@@ -35,11 +44,13 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
     deltas.insert(deltas.end(), grid.begin(), grid.end());
   }
   const int m = static_cast<int>(deltas.size()), p = static_cast<int>(out.params.size());
-  out.inputs.resize(m, n);
-  out.outputs.resize(m, p);
   // A brightness basis projected out of every residual (train/photometric.h)
   // takes the scalar warp; its zero-target rows come after the states'.
   const BrightnessTraining brightness(options.photometric, spec.sfi, layout, geometry.model());
+  // Every entry is written below: a set of the same size keeps its memory.
+  out.inputs.resize(m + brightness.rows(), n);
+  out.outputs.resize(m + brightness.rows(), p);
+  out.outputs.bottomRows(brightness.rows()).setZero();
   const bool project = options.photometric.normalize != PhotometricBasis::kNone;
   const bool simd = warp == TrainingWarp::kAuto && avx2_warp_available() && !project;
   // Residuals are warped a batch of rows at a time and then stored into the
@@ -81,8 +92,8 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
     else
       store(count);
   }
-  brightness.append_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi), out.inputs, out.outputs);
-  return out;
+  brightness.write_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi),
+                        out.inputs.bottomRows(brightness.rows()));
 }
 
 }  // namespace face

@@ -46,5 +46,11 @@ StageTrainingSet stage_training_set(const FaceGeometry& geometry, const Camera& 
                                     const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
                                     std::span<const float> reference, const TrackerOptions& options,
                                     TrainingWarp warp = TrainingWarp::kAuto, OwnRange own_range = {});
+// The same into `out`, whose memory is kept where the sizes match (every
+// entry is overwritten): a worker training face after face reuses its sets.
+void fill_stage_training_set(StageTrainingSet& out, const FaceGeometry& geometry, const Camera& camera,
+                             const State& b0, const GreyView& frame, const StageSpec& spec, const SfiLayout& layout,
+                             std::span<const float> reference, const TrackerOptions& options,
+                             TrainingWarp warp = TrainingWarp::kAuto, OwnRange own_range = {});
 
 }  // namespace face

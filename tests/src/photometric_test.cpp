@@ -115,13 +115,16 @@ TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
   options.augment_states = 40;
   options.augment_basis = PhotometricBasis::kGainOffset;
   const BrightnessTraining training(options, SfiKind::kPose, sfi.layout, testing::candide());
-  Eigen::MatrixXf inputs = Eigen::MatrixXf::Ones(3, sfi.layout.pixel_count());
-  Eigen::MatrixXd outputs = Eigen::MatrixXd::Ones(3, 6);
-  training.append_rows(sfi.x_ref, 1, inputs, outputs);
-  ASSERT_EQ(inputs.rows(), 43);
-  ASSERT_EQ(outputs.rows(), 43);
-  EXPECT_EQ(inputs.topRows(3).minCoeff(), 1.0f) << "the rows already there are kept";
-  EXPECT_EQ(outputs.bottomRows(40).cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_EQ(training.rows(), 40);
+  // Written in place below rows already there, and above others: only its own rows change.
+  Eigen::MatrixXf inputs = Eigen::MatrixXf::Ones(45, sfi.layout.pixel_count());
+  training.write_rows(sfi.x_ref, 1, inputs.middleRows(3, 40));
+  EXPECT_EQ(inputs.topRows(3).minCoeff(), 1.0f) << "the rows above are kept";
+  EXPECT_EQ(inputs.bottomRows(2).maxCoeff(), 1.0f) << "the rows below are kept";
+  EXPECT_EQ(inputs.bottomRows(2).minCoeff(), 1.0f);
+  EXPECT_TRUE(inputs.middleRows(3, 40) == brightness_training_rows(options, sfi.photometry, sfi.x_ref, 40, 1))
+      << "the same rows as a matrix of their own";
+  EXPECT_THROW(training.write_rows(sfi.x_ref, 1, inputs.topRows(39)), std::invalid_argument);
   double largest = 0;
   for (int row = 3; row < 43; ++row) {
     std::vector<float> r(inputs.cols());

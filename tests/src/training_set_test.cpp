@@ -177,5 +177,34 @@ TEST(TrainedFace, RefinementPredictsSmallDisplacementsBetterThanG) {
   }
 }
 
+// A worker's scratch (TrainingScratch) carries nothing from one face to the
+// next: whether its sets had other sizes (other options) or the same ones.
+TEST(TrainedFace, AScratchUsedBeforeGivesTheSameModelAsNone) {
+  const Face& f = rendered_face();
+  State turned = f.b0;
+  turned[kRy] += 8.0f;
+  cv::Mat colour, grey;
+  f.scene->render(turned, colour);
+  cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+  const TrackerOptions options;
+  const TrainedFace fresh = train_face(f.scene->geometry(), f.scene->camera(), turned, grey, options, *f.layouts);
+  TrainingScratch scratch;
+  TrackerOptions fewer_rows = options;
+  fewer_rows.photometric.augment_states = 50;
+  train_face(f.scene->geometry(), f.scene->camera(), f.b0, f.grey, fewer_rows, *f.layouts, &scratch);
+  for (const char* before : {"other sizes", "the same sizes"}) {
+    SCOPED_TRACE(before);
+    const TrainedFace reused =
+        train_face(f.scene->geometry(), f.scene->camera(), turned, grey, options, *f.layouts, &scratch);
+    ASSERT_EQ(reused.stages.size(), fresh.stages.size());
+    for (std::size_t k = 0; k < fresh.stages.size(); ++k) {
+      EXPECT_EQ(reused.stages[k].params, fresh.stages[k].params);
+      EXPECT_TRUE(reused.stages[k].regression.G == fresh.stages[k].regression.G) << "stage " << k;
+      EXPECT_TRUE(reused.stages[k].refinement.G == fresh.stages[k].refinement.G) << "stage " << k;
+    }
+    EXPECT_EQ(reused.reference, fresh.reference);
+  }
+}
+
 }  // namespace
 }  // namespace face
