@@ -98,11 +98,17 @@ def vertex_error(a, b):
     return sum(d) / len(d)
 
 
+COVERED_SHARE = 0.10
+
+
 def score(track_csv, truth_csv):
     track = {int(r["frame"]): r for r in read_csv(track_csv)}
     truth = read_csv(truth_csv)
     errors, rot, au_sq, au_n, beyond, failures = [], [], 0.0, 0, 0, 0
     occluded, occluded_lost, false_alarms, retrack, last_occluded = 0, 0, 0, 0, None
+    # Frames with at least this share of the face hidden: the occluder's
+    # first and last frames barely touch the face (0.02-6% of it hidden).
+    covered, covered_lost = 0, 0
     for t in truth:
         r = track.get(int(t["frame"]))
         if r is None:
@@ -114,6 +120,9 @@ def score(track_csv, truth_csv):
         failures += r["success"] == "0"
         occluded += hidden
         occluded_lost += hidden and r["success"] == "0"
+        mostly = hidden and float(t.get("occluded_fraction", "0")) >= COVERED_SHARE
+        covered += mostly
+        covered_lost += mostly and r["success"] == "0"
         false_alarms += not hidden and r["success"] == "0"
         if hidden:
             last_occluded = int(t["frame"])
@@ -131,7 +140,7 @@ def score(track_csv, truth_csv):
     f0 = track[0], truth[0]
     return {"mean": sum(errors) / len(errors), "p95": s[min(len(s) - 1, int(0.95 * len(s)))], "max": s[-1],
             "beyond": beyond, "occluded": occluded, "occluded_lost": occluded_lost, "false_alarms": false_alarms,
-            "retrack": retrack, "rot": sum(rot) / len(rot), "au_rmse": math.sqrt(au_sq / au_n), "failures": failures,
+            "covered": covered, "covered_lost": covered_lost, "retrack": retrack, "rot": sum(rot) / len(rot), "au_rmse": math.sqrt(au_sq / au_n), "failures": failures,
             "f0_error": vertex_error(*f0), "f0_rot": rotation_error_deg(*f0),
             "f0_pitch": float(f0[0]["pose_Rx"]) - float(f0[1]["pose_Rx"]),
             "f0_tz": float(f0[0]["pose_Tz"]) / float(f0[1]["pose_Tz"]) - 1, "curve": errors}
@@ -142,7 +151,7 @@ def average(ms):
                                                           "f0_pitch", "f0_tz")}
     out["max"] = max(m["max"] for m in ms)
     out["beyond"] = sum(m["beyond"] for m in ms)
-    for k in ("failures", "occluded", "occluded_lost", "false_alarms"):
+    for k in ("failures", "occluded", "occluded_lost", "false_alarms", "covered", "covered_lost"):
         out[k] = sum(m[k] for m in ms)
     out["retrack"] = max(m["retrack"] for m in ms)
     return out
@@ -189,6 +198,7 @@ TRACK_COLUMNS = [("mean", ("mean", "{:.4f}")), ("p95", ("p95", "{:.4f}")), ("max
                  ("frames > 10% (not occluded)", ("beyond", "{:d}")), ("rotation error (deg)", ("rot", "{:.2f}")),
                  ("AU RMSE", ("au_rmse", "{:.3f}")), ("success = 0", ("failures", "{:d}")),
                  ("occluded: success = 0", ("occluded_lost", "{:d}")), ("occluded", ("occluded", "{:d}")),
+                 ("≥ 10% hidden: success = 0", ("covered_lost", "{:d}")), ("≥ 10% hidden", ("covered", "{:d}")),
                  ("success = 0 not occluded", ("false_alarms", "{:d}")), ("frames to re-track", ("retrack", "{:d}"))]
 
 
