@@ -95,12 +95,28 @@ Eigen::MatrixXd centered_transpose_times(const DataMatrix<Scalar>& x,
   return product;
 }
 
+template <typename Scalar>
+Eigen::MatrixXd centered_times(const DataMatrix<Scalar>& x,
+                               const Eigen::RowVectorXd& mean,
+                               const Eigen::MatrixXd& z) {
+  Eigen::MatrixXd product = Eigen::MatrixXd::Zero(x.rows(), z.cols());
+  CenteredBlocks<Scalar> blocks(x, mean, false);
+  for (Eigen::Index j = 0; j < x.cols(); j += kBlock) {
+    const Eigen::Index count = std::min(kBlock, x.cols() - j);
+    product.noalias() += blocks.Columns(j, count) * z.middleRows(j, count);
+  }
+  return product;
+}
+
 #define CCA_INSTANTIATE_CENTERED_PRODUCTS(Scalar)                           \
   template Eigen::RowVectorXd column_means(const DataMatrix<Scalar>&);      \
   template Eigen::MatrixXd centered_row_gram(const DataMatrix<Scalar>&,     \
                                              const Eigen::RowVectorXd&);    \
   template Eigen::MatrixXd centered_column_gram(const DataMatrix<Scalar>&,  \
                                                 const Eigen::RowVectorXd&); \
+  template Eigen::MatrixXd centered_times(const DataMatrix<Scalar>&,        \
+                                          const Eigen::RowVectorXd&,        \
+                                          const Eigen::MatrixXd&);          \
   template Eigen::MatrixXd centered_transpose_times(                        \
       const DataMatrix<Scalar>&, const Eigen::RowVectorXd&,                 \
       const Eigen::MatrixXd&);

@@ -27,6 +27,12 @@ template <typename Scalar>
 Eigen::MatrixXd centered_column_gram(const DataMatrix<Scalar>& x,
                                      const Eigen::RowVectorXd& mean);
 
+// A·z (rows × z.cols()); z has x.cols() rows.
+template <typename Scalar>
+Eigen::MatrixXd centered_times(const DataMatrix<Scalar>& x,
+                               const Eigen::RowVectorXd& mean,
+                               const Eigen::MatrixXd& z);
+
 // Aᵀ·y (cols × y.cols()); y has x.rows() rows.
 template <typename Scalar>
 Eigen::MatrixXd centered_transpose_times(const DataMatrix<Scalar>& x,

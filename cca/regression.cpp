@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <sstream>
 
 #include "cca/centered_products.h"
 #include "cca/check_data.h"
@@ -104,6 +105,65 @@ RegressionModel fit_regression(const Eigen::MatrixXd& inputs,
                                const Eigen::MatrixXd& outputs,
                                const RegressionOptions& options) {
   return Fit(inputs, outputs, options);
+}
+
+RegressionModel fit_regression(const Eigen::MatrixXf& inputs,
+                               const Eigen::MatrixXd& outputs,
+                               const LowRankRows& more,
+                               const RegressionOptions& options) {
+  const Eigen::Index m = inputs.rows(), k = more.rows(), n = inputs.cols();
+  if (more.basis.rows() != more.coefficients.cols() ||
+      (k > 0 && more.basis.cols() != n) || more.targets.rows() != k ||
+      (k > 0 && more.targets.cols() != outputs.cols())) {
+    std::ostringstream problem;
+    problem << "fit_regression: the factored rows disagree (coefficients "
+            << more.coefficients.rows() << "x" << more.coefficients.cols()
+            << ", basis " << more.basis.rows() << "x" << more.basis.cols()
+            << ", targets " << more.targets.rows() << "x" << more.targets.cols()
+            << ", data " << m << "x" << n << ", outputs " << outputs.rows()
+            << "x" << outputs.cols() << ")";
+    throw std::invalid_argument(problem.str());
+  }
+  if (k == 0) return Fit(inputs, outputs, options);
+  options.Check();
+  const bool factored = m + k <= n &&
+                        options.ResolvedSolver(m + k, n) ==
+                            RegressionSolver::kRidgeCholesky;
+  if (!factored) {
+    Eigen::MatrixXf stacked(m + k, n);
+    stacked << inputs, more.materialized();
+    Eigen::MatrixXd targets(m + k, outputs.cols());
+    targets << outputs, more.targets;
+    return Fit(stacked, targets, options);
+  }
+  check_paired_data("fit_regression", inputs, outputs);
+  if (!all_finite(more.coefficients) || !all_finite(more.basis) ||
+      !all_finite(more.targets)) {
+    throw std::invalid_argument(
+        "fit_regression: the factored rows contain NaN or infinity");
+  }
+  const auto total = static_cast<double>(m + k);
+  Eigen::RowVectorXd mean1 = Eigen::RowVectorXd::Zero(n);
+  Eigen::RowVectorXd mean2 = Eigen::RowVectorXd::Zero(outputs.cols());
+  if (options.center) {
+    mean1 = (static_cast<double>(m) * column_means(inputs) +
+             more.coefficients.colwise().sum() * more.basis.cast<double>()) /
+            total;
+    mean2 = (outputs.colwise().sum() + more.targets.colwise().sum()) / total;
+  }
+  Eigen::MatrixXd a2(m + k, outputs.cols());
+  a2 << outputs, more.targets;
+  a2.rowwise() -= mean2;
+  const RidgeSolution ridge =
+      ridge_cholesky(inputs, more, mean1, a2, options.ridge);
+  RegressionModel model;
+  model.G = ridge.G.cast<float>();
+  model.input_mean = mean1.cast<float>();
+  model.output_mean = mean2.cast<float>();
+  model.output_rank = static_cast<int>(thin_svd(a2, options.relative_tolerance).sigma.size());
+  model.rank = ridge.sigma_max > 0.0 ? static_cast<int>(m + k) : 0;
+  model.input_rank = -1;  // not computed: no decomposition of A1
+  return model;
 }
 
 RegressionModel fit_regression(const Eigen::MatrixXf& inputs,

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 
+#include "cca/low_rank_rows.h"
 #include "cca/options.h"
 
 namespace cca {
@@ -65,6 +66,16 @@ RegressionModel fit_regression(const Eigen::MatrixXd& inputs,
                                const RegressionOptions& options = {});
 RegressionModel fit_regression(const Eigen::MatrixXf& inputs,
                                const Eigen::MatrixXd& outputs,
+                               const RegressionOptions& options = {});
+
+// `inputs` and `outputs` stacked over `more`'s rows and targets: the model the
+// stacked matrices give (to within the float rounding of the ridge Gram).
+// kRidgeCholesky on a wide problem forms `more`'s share of the Gram and of G
+// from its basis (cca/ridge.h); other solvers and shapes fit the rows
+// materialized. Throws as above, and on a `more` whose sizes disagree.
+RegressionModel fit_regression(const Eigen::MatrixXf& inputs,
+                               const Eigen::MatrixXd& outputs,
+                               const LowRankRows& more,
                                const RegressionOptions& options = {});
 
 // ‖predict_rows(inputs) − outputs‖_F / ‖outputs‖_F, e.g. on held-out samples;

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "cca/centered_products.h"
+#include "cca/low_rank_rows.h"
 
 namespace cca {
 
@@ -46,5 +47,14 @@ RidgeSolution ridge_cholesky(const DataMatrix<Scalar>& x,
                              const Eigen::RowVectorXd& mean,
                              const Eigen::MatrixXd& a2, double ridge,
                              GramPrecision precision = GramPrecision::kDouble);
+
+// The same fit for `x` (m×n) stacked over `more`'s k rows (cca/low_rank_rows.h),
+// `a2` (m + k)×p and `mean` those of the stacked rows: the Gram's states
+// block in float blocks, everything that touches `more` from its basis in
+// double. Wide problems only (m + k ≤ n); throws std::invalid_argument
+// otherwise, as above.
+RidgeSolution ridge_cholesky(const Eigen::MatrixXf& x, const LowRankRows& more,
+                             const Eigen::RowVectorXd& mean,
+                             const Eigen::MatrixXd& a2, double ridge);
 
 }  // namespace cca

@@ -187,30 +187,29 @@ std::vector<BrightnessChange> draw_changes(const PhotometricOptions& options, in
   return out;
 }
 
+// The rows' changes, and the pixels x_ref was sampled at (x_ref ≠ 0).
+struct Changes {
+  std::vector<BrightnessChange> changes;
+  std::vector<std::uint8_t> valid;
+  Changes(const PhotometricOptions& options, const SfiPhotometry& photometry, std::span<const float> x_ref, int count,
+          unsigned seed) {
+    options.Check();
+    check_sizes(photometry, x_ref.size(), x_ref.size(), "x_ref");
+    changes = draw_changes(options, count, seed);
+    valid.resize(x_ref.size());
+    for (std::size_t i = 0; i < x_ref.size(); ++i) valid[i] = x_ref[i] != 0.0f;
+  }
+};
+
 }  // namespace
 
-void write_brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
-                                    std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> rows) {
-  options.Check();
+Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                         std::span<const float> x_ref, int count, unsigned seed) {
+  const Changes drawn(options, photometry, x_ref, count, seed);
   const std::size_t n = x_ref.size();
-  check_sizes(photometry, n, n, "x_ref");
-  if (rows.cols() != static_cast<Eigen::Index>(n))
-    throw std::invalid_argument("brightness training rows: " + std::to_string(rows.cols()) + " columns for " +
-                                std::to_string(n) + " SFI pixels");
-  const int count = static_cast<int>(rows.rows());
-  const std::vector<BrightnessChange> changes = draw_changes(options, count, seed);
-  std::vector<std::uint8_t> valid(n);
-  for (std::size_t i = 0; i < n; ++i) valid[i] = x_ref[i] != 0.0f;
-  if (options.normalize == PhotometricBasis::kNone) {
-    // Column by column: `rows` is column-major, so each pixel's values are one run.
-    for (std::size_t i = 0; i < n; ++i) {
-      float* column = &rows(0, static_cast<Eigen::Index>(i));
-      for (int row = 0; row < count; ++row)
-        column[row] = valid[i] ? changes[static_cast<std::size_t>(row)].at(options, photometry, x_ref[i], i) : 0.0f;
-    }
-    return;
-  }
-  // The projection needs a whole row at a time.
+  const std::vector<BrightnessChange>& changes = drawn.changes;
+  const std::vector<std::uint8_t>& valid = drawn.valid;
+  Eigen::MatrixXf rows(count, static_cast<Eigen::Index>(n));
   std::vector<float> r(n);
   for (int row = 0; row < count; ++row) {
     for (std::size_t i = 0; i < n; ++i)
@@ -218,13 +217,55 @@ void write_brightness_training_rows(const PhotometricOptions& options, const Sfi
     project_out_brightness(options.normalize, photometry, x_ref, valid, r);
     rows.row(row) = Eigen::Map<const Eigen::RowVectorXf>(r.data(), static_cast<Eigen::Index>(n));
   }
+  return rows;
 }
 
-Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
-                                         std::span<const float> x_ref, int count, unsigned seed) {
-  Eigen::MatrixXf rows(count, static_cast<Eigen::Index>(x_ref.size()));
-  write_brightness_training_rows(options, photometry, x_ref, seed, rows);
-  return rows;
+cca::LowRankRows brightness_training_factors(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                             std::span<const float> x_ref, int count, unsigned seed,
+                                             int outputs) {
+  const Changes drawn(options, photometry, x_ref, count, seed);
+  const std::size_t n = x_ref.size();
+  const std::vector<BrightnessChange>& changes = drawn.changes;
+  const std::vector<std::uint8_t>& valid = drawn.valid;
+  // L(x) − x = Σ_a c_a·φ_a(x): the images φ_a and each row's c_a.
+  const PhotometricBasis kind = options.augment_basis;
+  const int bands = kind == PhotometricBasis::kRegions ? 3 : 1;
+  const int slopes = kind == PhotometricBasis::kGradient ? 2 : 0;
+  const int r = 2 * bands + slopes;  // gains, offsets, then slopes
+  cca::LowRankRows out;
+  out.basis = Eigen::MatrixXf::Zero(r, static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid[i]) continue;
+    const auto col = static_cast<Eigen::Index>(i);
+    const int b = bands == 3 ? band_of(photometry.u[i]) : 0;
+    out.basis(b, col) = x_ref[i];
+    out.basis(bands + b, col) = 1.0f;
+    if (slopes) {
+      out.basis(2 * bands, col) = photometry.u[i] * x_ref[i];
+      out.basis(2 * bands + 1, col) = photometry.v[i] * x_ref[i];
+    }
+  }
+  // The projection is linear and the same for every row: project the images.
+  std::vector<float> image(n);
+  for (int a = 0; a < r; ++a) {
+    for (std::size_t i = 0; i < n; ++i) image[i] = out.basis(a, static_cast<Eigen::Index>(i));
+    project_out_brightness(options.normalize, photometry, x_ref, valid, image);
+    out.basis.row(a) = Eigen::Map<const Eigen::RowVectorXf>(image.data(), static_cast<Eigen::Index>(n));
+  }
+  out.coefficients.resize(count, r);
+  for (int row = 0; row < count; ++row) {
+    const BrightnessChange& c = changes[static_cast<std::size_t>(row)];
+    for (int b = 0; b < bands; ++b) {
+      out.coefficients(row, b) = c.gain[b];
+      out.coefficients(row, bands + b) = c.offset[b];
+    }
+    if (slopes) {
+      out.coefficients(row, 2 * bands) = c.slope_u;
+      out.coefficients(row, 2 * bands + 1) = c.slope_v;
+    }
+  }
+  out.targets = Eigen::MatrixXd::Zero(count, outputs);
+  return out;
 }
 
 BrightnessTraining::BrightnessTraining(const PhotometricOptions& options, SfiKind sfi, const SfiLayout& layout,
@@ -250,11 +291,13 @@ void BrightnessTraining::residual(const PatchMaps& maps, const GreyView& frame, 
 
 int BrightnessTraining::rows() const { return options_.augment_states; }
 
-void BrightnessTraining::write_rows(std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> inputs) const {
-  if (inputs.rows() != rows())
-    throw std::invalid_argument("brightness training rows: room for " + std::to_string(inputs.rows()) + " rows, not " +
-                                std::to_string(rows()));
-  if (rows() > 0) write_brightness_training_rows(options_, photometry_, x_ref, seed, inputs);
+cca::LowRankRows BrightnessTraining::factored_rows(std::span<const float> x_ref, unsigned seed, int outputs) const {
+  if (rows() == 0) {
+    cca::LowRankRows none;
+    none.targets.resize(0, outputs);
+    return none;
+  }
+  return brightness_training_factors(options_, photometry_, x_ref, rows(), seed, outputs);
 }
 
 }  // namespace face

@@ -5,6 +5,7 @@
 // [−1, 1]) place the gradients and bands of PhotometricBasis, the same way in
 // the frontal view and the side views of SFI_1.
 
+#include "cca/low_rank_rows.h"
 #include "model/candide_model.h"
 #include "sfi/patch_maps.h"
 #include "sfi/sfi_layout.h"
@@ -41,17 +42,20 @@ void projected_warp_residual(PhotometricBasis basis, const SfiPhotometry& photom
                              const PatchMaps& maps, const GreyView& frame, std::span<const float> x_ref,
                              std::span<float> x, std::span<std::uint8_t> valid, std::span<float> r);
 
-// Zero-target training rows, L(x_ref) − x_ref for random brightness changes
-// L of options.augment_basis within the augment_* ranges, at the pixels where
-// x_ref was sampled (x_ref ≠ 0: the warp leaves the others 0, and a black
-// pixel has no gain to change either); then projected as options.normalize
-// says, like every other training row. One per row of `rows` (x_ref.size()
-// columns), written in place; deterministic for the seed.
-void write_brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
-                                    std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> rows);
-// The same `count` rows as a matrix of their own.
+// `count` zero-target training rows, L(x_ref) − x_ref for random brightness
+// changes L of options.augment_basis within the augment_* ranges, at the
+// pixels where x_ref was sampled (x_ref ≠ 0: the warp leaves the others 0, and
+// a black pixel has no gain to change either); then projected as
+// options.normalize says, like every other training row. Deterministic for
+// the seed. Computed pixel by pixel: the reference for the factors below.
 Eigen::MatrixXf brightness_training_rows(const PhotometricOptions& options, const SfiPhotometry& photometry,
                                          std::span<const float> x_ref, int count, unsigned seed);
+// The same rows as coefficients · basis (cca/low_rank_rows.h): a change is a
+// gain and an offset (per band for kRegions) and, for kGradient, two slopes,
+// so 2 to 6 images span all `count` rows; `outputs` zero targets per row.
+cca::LowRankRows brightness_training_factors(const PhotometricOptions& options, const SfiPhotometry& photometry,
+                                             std::span<const float> x_ref, int count, unsigned seed,
+                                             int outputs);
 
 // What training does per stage with these options (the hook in
 // train/trained_face.cpp). Safe to call from several threads at once.
@@ -65,10 +69,9 @@ class BrightnessTraining {
                 std::span<float> r) const;
   // The zero-target rows training adds per stage: options.augment_states.
   int rows() const;
-  // Writes them (write_brightness_training_rows) into `inputs`, rows() rows
-  // of x_ref.size() columns: training makes room for them beside its states'
-  // rows, not a copy of its whole matrix.
-  void write_rows(std::span<const float> x_ref, unsigned seed, Eigen::Ref<Eigen::MatrixXf> inputs) const;
+  // Those rows, factored (brightness_training_factors), with `outputs` zero
+  // targets each; no rows when rows() is 0.
+  cca::LowRankRows factored_rows(std::span<const float> x_ref, unsigned seed, int outputs) const;
 
  private:
   PhotometricOptions options_;

@@ -32,13 +32,13 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     StageTrainingSet& set = sets.per_sfi[static_cast<int>(spec.sfi)];
     fill_stage_training_set(set, geometry, camera, b0, frame, spec, layout, reference, options);
     LinearStage stage{spec.sfi, set.params, {}, {}};
-    stage.regression = cca::fit_regression(set.inputs, set.outputs, options.regression);
+    stage.regression = cca::fit_regression(set.inputs, set.outputs, set.brightness, options.regression);
     if (options.refinement.enabled()) {
       fill_stage_training_set(set, geometry, camera, b0, frame, spec, layout, reference, options, TrainingWarp::kAuto,
                               {options.refinement.scale, options.refinement.animation_scale});
       cca::RegressionOptions regression = options.regression;
       regression.ridge = options.refinement.ridge;
-      stage.refinement = cca::fit_regression(set.inputs, set.outputs, regression);
+      stage.refinement = cca::fit_regression(set.inputs, set.outputs, set.brightness, regression);
     }
     out.stages.push_back(std::move(stage));
   }

@@ -38,7 +38,7 @@ struct TrainedFace {
 
 // train_face's training matrices, kept for the next face: one set per SFI,
 // whose sizes repeat from face to face, so that a thread training many faces
-// allocates them (~40 MB that the OS zero-fills page by page) once, not per face.
+// allocates them (~27 MB that the OS zero-fills page by page) once, not per face.
 struct TrainingScratch {
   std::array<StageTrainingSet, kSfiKindCount> per_sfi;
 };

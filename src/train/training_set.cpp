@@ -48,9 +48,8 @@ void fill_stage_training_set(StageTrainingSet& out, const FaceGeometry& geometry
   // takes the scalar warp; its zero-target rows come after the states'.
   const BrightnessTraining brightness(options.photometric, spec.sfi, layout, geometry.model());
   // Every entry is written below: a set of the same size keeps its memory.
-  out.inputs.resize(m + brightness.rows(), n);
-  out.outputs.resize(m + brightness.rows(), p);
-  out.outputs.bottomRows(brightness.rows()).setZero();
+  out.inputs.resize(m, n);
+  out.outputs.resize(m, p);
   const bool project = options.photometric.normalize != PhotometricBasis::kNone;
   const bool simd = warp == TrainingWarp::kAuto && avx2_warp_available() && !project;
   // Residuals are warped a batch of rows at a time and then stored into the
@@ -92,8 +91,7 @@ void fill_stage_training_set(StageTrainingSet& out, const FaceGeometry& geometry
     else
       store(count);
   }
-  brightness.write_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi),
-                        out.inputs.bottomRows(brightness.rows()));
+  out.brightness = brightness.factored_rows(reference, options.seed + 0x11a7U + static_cast<unsigned>(spec.sfi), p);
 }
 
 }  // namespace face

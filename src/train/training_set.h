@@ -9,6 +9,8 @@
 #include "train/stages.h"
 #include "train/tracker_options.h"
 
+#include "cca/low_rank_rows.h"
+
 #include <Eigen/Core>
 
 #include <span>
@@ -20,6 +22,9 @@ struct StageTrainingSet {
   std::vector<int> params;  // the state entries the stage updates, in the order of outputs' columns
   Eigen::MatrixXf inputs;   // m × n residual rows, 0 at invalid pixels (A1)
   Eigen::MatrixXd outputs;  // m × p Δb rows of those entries (A2)
+  // The brightness rows below them (train/photometric.h), factored, with
+  // zero targets: A1 and A2 as the fit sees them are these stacked.
+  cca::LowRankRows brightness;
 };
 
 // How the training states are warped. The AVX2 warp gives the scalar warp's

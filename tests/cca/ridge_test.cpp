@@ -202,4 +202,55 @@ TEST(RidgeCholesky, RejectsBadArguments) {
                std::invalid_argument);
 }
 
+// Rows given as coefficients·basis (cca/low_rank_rows.h), like the tracker's
+// brightness rows: the factored fit against the closed form on the stacked
+// rows, centred or not (uncentred, a zero state row is left out of the Gram,
+// as the tracker's mouth and eye SFIs have them); and the solver that takes
+// the rows materialized.
+TEST(RidgeCholesky, FactoredRowsGiveTheStackedRowsFit) {
+  std::mt19937 rng(31);
+  const Eigen::Index m = 60, k = 90, r = 3, n = 400, p = 4;
+  Eigen::MatrixXd states = Decaying(m, n, rng);
+  states.row(7).setZero();
+  cca::LowRankRows more;
+  more.coefficients = Gaussian(k, r, rng);
+  more.basis = (0.3 * Gaussian(r, n, rng)).cast<float>();
+  more.targets = 0.1 * Gaussian(k, p, rng);
+  const Eigen::MatrixXf inputs = states.cast<float>();
+  const Eigen::MatrixXd outputs = Gaussian(m, p, rng);
+  Eigen::MatrixXd stacked(m + k, n), targets(m + k, p);
+  stacked << inputs.cast<double>(), more.coefficients * more.basis.cast<double>();
+  targets << outputs, more.targets;
+  for (const auto& [ridge, center] : {std::pair{1e-3, true}, {1e-1, true}, {1e-3, false}}) {
+    SCOPED_TRACE(testing::Message() << "ridge " << ridge << (center ? ", centred" : ", uncentred"));
+    const Eigen::RowVectorXd mean1 = center ? Eigen::RowVectorXd(stacked.colwise().mean())
+                                            : Eigen::RowVectorXd::Zero(n);
+    const Eigen::RowVectorXd mean2 = center ? Eigen::RowVectorXd(targets.colwise().mean())
+                                            : Eigen::RowVectorXd::Zero(p);
+    const cca::RegressionModel factored =
+        cca::fit_regression(inputs, outputs, more, Ridge(ridge, kCholesky, center));
+    const Eigen::MatrixXd want = ClosedFormRidge(stacked.rowwise() - mean1, targets.rowwise() - mean2, ridge);
+    EXPECT_LT(RelativeDifference(factored.G.cast<double>(), want), kFloatGramTolerance);
+    EXPECT_LT((factored.input_mean.cast<double>() - mean1).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((factored.output_mean.cast<double>() - mean2).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_EQ(factored.rank, m + k);
+    EXPECT_EQ(factored.output_rank, p);
+    // The spectral solver fits the rows materialized, as the stacked matrices would.
+    const cca::RegressionModel spectral =
+        cca::fit_regression(inputs, outputs, more, Ridge(ridge, kSpectral, center));
+    const cca::RegressionModel spectral_stacked = cca::fit_regression(
+        Eigen::MatrixXf(stacked.cast<float>()), targets, Ridge(ridge, kSpectral, center));
+    EXPECT_LT(RelativeDifference(spectral.G.cast<double>(), spectral_stacked.G.cast<double>()), 1e-6);
+  }
+  cca::LowRankRows bad = more;
+  bad.targets = Eigen::MatrixXd::Zero(k - 1, p);
+  EXPECT_THROW(cca::fit_regression(inputs, outputs, bad, Ridge(1e-3, kCholesky, true)), std::invalid_argument);
+  bad = more;
+  bad.basis = Eigen::MatrixXf::Zero(r, n - 1);
+  EXPECT_THROW(cca::fit_regression(inputs, outputs, bad, Ridge(1e-3, kCholesky, true)), std::invalid_argument);
+  bad = more;
+  bad.coefficients(0, 0) = NAN;
+  EXPECT_THROW(cca::fit_regression(inputs, outputs, bad, Ridge(1e-3, kCholesky, true)), std::invalid_argument);
+}
+
 }  // namespace

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <opencv2/imgproc.hpp>
 
 #include <functional>
@@ -116,17 +118,15 @@ TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
   options.augment_basis = PhotometricBasis::kGainOffset;
   const BrightnessTraining training(options, SfiKind::kPose, sfi.layout, testing::candide());
   ASSERT_EQ(training.rows(), 40);
-  // Written in place below rows already there, and above others: only its own rows change.
-  Eigen::MatrixXf inputs = Eigen::MatrixXf::Ones(45, sfi.layout.pixel_count());
-  training.write_rows(sfi.x_ref, 1, inputs.middleRows(3, 40));
-  EXPECT_EQ(inputs.topRows(3).minCoeff(), 1.0f) << "the rows above are kept";
-  EXPECT_EQ(inputs.bottomRows(2).maxCoeff(), 1.0f) << "the rows below are kept";
-  EXPECT_EQ(inputs.bottomRows(2).minCoeff(), 1.0f);
-  EXPECT_TRUE(inputs.middleRows(3, 40) == brightness_training_rows(options, sfi.photometry, sfi.x_ref, 40, 1))
-      << "the same rows as a matrix of their own";
-  EXPECT_THROW(training.write_rows(sfi.x_ref, 1, inputs.topRows(39)), std::invalid_argument);
+  const cca::LowRankRows factored = training.factored_rows(sfi.x_ref, 1, 6);
+  ASSERT_EQ(factored.rows(), 40);
+  EXPECT_EQ(factored.basis.rows(), 2) << "a gain and an offset";
+  EXPECT_EQ(factored.targets.rows(), 40);
+  EXPECT_EQ(factored.targets.cols(), 6);
+  EXPECT_EQ(factored.targets.cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::MatrixXf inputs = factored.materialized();
   double largest = 0;
-  for (int row = 3; row < 43; ++row) {
+  for (int row = 0; row < 40; ++row) {
     std::vector<float> r(inputs.cols());
     for (Eigen::Index i = 0; i < inputs.cols(); ++i) r[i] = inputs(row, i);
     largest = std::max(largest, sfi.rms(r));
@@ -139,6 +139,33 @@ TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
   EXPECT_THROW(bad.Check(), std::invalid_argument);
   EXPECT_THROW(parse_photometric_basis("sunlight"), std::invalid_argument);
   EXPECT_EQ(parse_photometric_basis(photometric_basis_name(PhotometricBasis::kRegions)), PhotometricBasis::kRegions);
+}
+
+// The factors training uses (brightness_training_factors) give the rows the
+// pixel-by-pixel formula gives, for every kind of change and with a basis
+// projected out of them, to float rounding.
+TEST(Photometry, FactoredTrainingRowsAreThePixelByPixelRows) {
+  const Sfi sfi;
+  for (const PhotometricBasis augment : {PhotometricBasis::kGainOffset, PhotometricBasis::kGradient,
+                                         PhotometricBasis::kRegions}) {
+    for (const PhotometricBasis normalize : {PhotometricBasis::kNone, PhotometricBasis::kGainOffset}) {
+      SCOPED_TRACE(::testing::Message() << photometric_basis_name(augment) << ", normalize "
+                                        << photometric_basis_name(normalize));
+      PhotometricOptions options;
+      options.augment_states = 30;
+      options.augment_basis = augment;
+      options.normalize = normalize;
+      const Eigen::MatrixXf rows = brightness_training_rows(options, sfi.photometry, sfi.x_ref, 30, 9);
+      const cca::LowRankRows factored = brightness_training_factors(options, sfi.photometry, sfi.x_ref, 30, 9, 3);
+      EXPECT_LE(factored.basis.rows(), 6);
+      // Gain rows with gain projected out are ~0: compare on x_ref's scale.
+      const float scale = *std::max_element(sfi.x_ref.begin(), sfi.x_ref.end());
+      if (normalize == PhotometricBasis::kNone) {
+        EXPECT_GT(rows.cwiseAbs().maxCoeff(), 0.01f * scale) << "not zero rows";
+      }
+      EXPECT_LT((factored.materialized() - rows).cwiseAbs().maxCoeff(), 1e-6f * scale);
+    }
+  }
 }
 
 // A frame of the synthetic face at b0 with its grey levels scaled: the face has not moved.

@@ -76,9 +76,13 @@ TEST(TrainingSet, RowsAreTheGroupsStatesStartingAtTheTrainingFrame) {
   for (int stage = 0; stage < 3; ++stage) {
     const StageTrainingSet set = training_set(stage, options);
     SCOPED_TRACE(::testing::Message() << "stage " << stage);
-    // ... and the brightness rows (train/photometric.h; none by default).
-    EXPECT_EQ(set.inputs.rows(), own_states[stage] + 2 * options.invariance_states + options.photometric.augment_states);
+    EXPECT_EQ(set.inputs.rows(), own_states[stage] + 2 * options.invariance_states);
     EXPECT_EQ(set.outputs.rows(), set.inputs.rows());
+    // ... and the brightness rows (train/photometric.h), factored, with zero targets.
+    EXPECT_EQ(set.brightness.rows(), options.photometric.augment_states);
+    EXPECT_EQ(set.brightness.basis.cols(), set.inputs.cols());
+    EXPECT_EQ(set.brightness.targets.cols(), set.outputs.cols());
+    EXPECT_EQ(set.brightness.targets.cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(set.params, group_params(own[stage]));
     EXPECT_EQ(static_cast<std::size_t>(set.outputs.cols()), set.params.size());
     EXPECT_TRUE(set.outputs.row(0).isZero(0.0));  // Δb = 0 warps to x_ref
@@ -121,10 +125,11 @@ TEST(TrainedFace, DefaultSolverGivesTheSpectralG) {
     SCOPED_TRACE(::testing::Message() << "stage " << stage);
     const StageTrainingSet set = training_set(stage, options);
     const StageTrainingSet test = training_set(stage, held_out);
-    ASSERT_EQ(options.regression.ResolvedSolver(set.inputs.rows(), set.inputs.cols()),
+    ASSERT_EQ(options.regression.ResolvedSolver(set.inputs.rows() + set.brightness.rows(), set.inputs.cols()),
               cca::RegressionSolver::kRidgeCholesky);
-    const cca::RegressionModel fast = cca::fit_regression(set.inputs, set.outputs, options.regression);
-    const cca::RegressionModel exact = cca::fit_regression(set.inputs, set.outputs, reference);
+    // The brightness rows factored for the fast solver, materialized for the spectral one.
+    const cca::RegressionModel fast = cca::fit_regression(set.inputs, set.outputs, set.brightness, options.regression);
+    const cca::RegressionModel exact = cca::fit_regression(set.inputs, set.outputs, set.brightness, reference);
     // G is stored in float: measured differences are a few 1e-7
     // (--gtest_output=xml:FILE records them).
     const double g_difference = (fast.G - exact.G).norm() / exact.G.norm();
