@@ -172,7 +172,7 @@ class Runner:
         seq = os.path.join(self.a.out, f"{name}-seed{seed}")
         if not os.path.exists(os.path.join(seq, "truth.csv")):
             run([self.synth, "--out", seq, "--frames", str(self.a.frames), "--seed", str(seed)] + self.frame +
-                self.texture + flags)
+                self.texture + flags + self.a.synth_flags)
         return seq
 
     def tracked(self, seq, name, init, flags, env=None):
@@ -390,8 +390,11 @@ def main():
     ap.add_argument("--steps", nargs="+", default=["1", "0.4", "0.3"],
                     help="conditioning suite: the steps compared: S (every iteration) or F/S (first iteration F, later S)")
     ap.add_argument("--track-flags", default="", help="extra cca-track flags for every run, e.g. \"--step 1\"")
+    ap.add_argument("--synth-flags", default="",
+                    help="extra cca-synth flags for every sequence, e.g. \"--start-time 7 --own-shape\" (use its own --out)")
     a = ap.parse_args()
     a.track_flags = a.track_flags.split()
+    a.synth_flags = a.synth_flags.split()
     os.makedirs(a.out, exist_ok=True)
     os.makedirs(os.path.join(a.docs, "figures"), exist_ok=True)
     r = Runner(a)

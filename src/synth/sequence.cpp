@@ -37,8 +37,8 @@ cv::Mat face_texture(const CandideModel& model, const SynthOptions& options, int
 }
 
 std::vector<float> shape_units(const CandideModel& model, const SynthOptions& options, int face) {
-  // One face keeps Candide's mean face, as it always had; several are different people.
-  if (!options.several_faces()) return std::vector<float>(model.shape_units.size(), 0.0f);
+  // One face keeps Candide's mean face unless asked (own_shape); several are different people.
+  if (!options.several_faces() && !options.own_shape) return std::vector<float>(model.shape_units.size(), 0.0f);
   return random_shape_units(model, face_seed(options.trajectory.seed, face));
 }
 

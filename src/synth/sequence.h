@@ -37,6 +37,7 @@ struct SynthOptions {
   float focal_px = 0.0f;                   // the camera's focal length (0: the contract's default, the width)
   bool overlay = false;                    // also write overlay.* with the true mesh drawn
   int faces = 1;                           // faces in the video, 1-3 (the photo texture goes to face 0)
+  bool own_shape = false;                  // one face: a person's own shape units, not Candide's mean face
   std::optional<Scenario> scenario;        // what they do; default_scenario(faces) when not set
   TrajectoryOptions trajectory;            // each face's own motion, and the seed for everything
   DegradationOptions degradation;          // the occluder crosses face 0; light and noise cover the frame

@@ -29,6 +29,7 @@ void TrajectoryOptions::Check() const {
   require(animation >= 0.0f && animation <= 1.5f, "--animation must be in [0, 1.5]");
   require(blink_rate >= 0.0f && blink_rate <= 2.0f, "--blink-rate must be in [0, 2] blinks per second");
   require(pose_min_period_s > 0.0f && expression_min_period_s > 0.0f, "motion periods must be positive");
+  require(start_s >= 0.0 && start_s <= 3600.0, "--start-time must be in [0, 3600] seconds");
 }
 
 const std::array<UnitRange, kAnimationSize>& expression_ranges() {
@@ -64,7 +65,7 @@ std::vector<State> make_trajectory(const TrajectoryOptions& options, const State
                                                     options.depth_change * rest[kTz]};
   // Blink start times: a Poisson process, none in the first half second.
   std::vector<double> blinks;
-  const double duration_s = options.frames / options.fps;
+  const double duration_s = options.start_s + options.frames / options.fps;
   if (options.blink_rate > 0.0f)
     for (double t = 0.5 - std::log(1.0 - uniform()) / options.blink_rate; t < duration_s;
          t += kBlinkSeconds - std::log(1.0 - uniform()) / options.blink_rate)
@@ -73,7 +74,7 @@ std::vector<State> make_trajectory(const TrajectoryOptions& options, const State
   std::vector<State> states(options.frames, rest);
   const auto& ranges = expression_ranges();
   for (int f = 0; f < options.frames; ++f) {
-    const double t = f / options.fps;
+    const double t = options.start_s + f / options.fps;
     State& b = states[f];
     for (int k = 0; k < kPoseSize; ++k) b[k] = rest[k] + static_cast<float>(pose_amplitude[k] * pose[k](t));
     for (int k = 0; k < kAnimationSize; ++k) {

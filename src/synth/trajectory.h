@@ -25,6 +25,10 @@ struct TrajectoryOptions {
   float blink_rate = 0.25f;              // blinks per second (0: none); people blink every 2-10 s
   float pose_min_period_s = 3.0f;        // fastest head motion component: bounds per-frame change
   float expression_min_period_s = 1.5f;  // fastest expression component
+  // Seconds into the motion at frame 0. At 0 frame 0 is the rest state
+  // (frontal, neutral): a start that flatters every prior towards level and
+  // neutral (--init auto's), so their evaluation starts mid-motion.
+  double start_s = 0.0;
 
   void Check() const;  // throws std::invalid_argument with a one-line reason
 };
@@ -39,8 +43,9 @@ const std::array<UnitRange, kAnimationSize>& expression_ranges();
 // Duration of one blink in seconds (close and reopen).
 inline constexpr float kBlinkSeconds = 0.3f;
 
-// States for frames 0..frames−1; frame 0 is `rest` (the caller's frontal,
-// neutral state at the chosen depth), `face_width` sets the shift scale.
+// States for frames 0..frames−1, at times start_s + frame/fps of the motion
+// about `rest` (the caller's frontal, neutral state at the chosen depth; frame
+// 0 is `rest` when start_s = 0). `face_width` sets the shift scale.
 std::vector<State> make_trajectory(const TrajectoryOptions& options, const State& rest, float face_width);
 
 }  // namespace face::synth

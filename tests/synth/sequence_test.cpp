@@ -8,6 +8,7 @@
 #include "io/video.h"
 #include "synth/face_texture.h"
 #include "synth/photo_texture.h"
+#include "synth/people.h"
 #include "synth/sequence.h"
 #include "synth/texture_space.h"
 
@@ -84,6 +85,34 @@ TEST(SyntheticSequence, TruthVerticesAreTheContractsProjectionOfTheTruthState) {
       ASSERT_LT((frame.vertices_in_image[v] - expected).norm(), 1e-3f) << "frame " << f << " vertex " << v;
     }
   }
+}
+
+// --own-shape: the one face is a person of its own (the shape units several
+// faces get), and the truth is the contract's projection of that person.
+TEST(SyntheticSequence, AnOwnShapeIsThePersonsAndTheTruthFollowsIt) {
+  const CandideModel& model = testing::candide();
+  SynthOptions options = small_options(9);
+  options.own_shape = true;
+  SyntheticSequence sequence(model, options);
+  const std::vector<float>& shape = sequence.scene().person(0).shape_units();
+  ASSERT_EQ(shape.size(), model.shape_units.size());
+  EXPECT_EQ(shape, random_shape_units(model, options.trajectory.seed));
+  std::vector<int> units;
+  for (const auto& u : kTrackedUnits) units.push_back(u.unit_index);
+  const State& b = sequence.state(4);
+  const std::vector<float> values(b.data() + kPoseSize, b.data() + kStateSize);
+  const std::vector<Vec3> own = model.deformed(shape, units, values), mean = model.deformed({}, units, values);
+  const Camera camera = Camera::default_for(360, 288);
+  const Eigen::Matrix3f r = rotation_from_degrees(b[kRx], b[kRy], b[kRz]);
+  const SynthFrame frame = sequence.frame(4);
+  double moved = 0;
+  for (size_t v = 0; v < own.size(); ++v) {
+    const Vec3 x = r * Vec3(own[v].x(), -own[v].y(), -own[v].z()) + Vec3(b[kTx], b[kTy], b[kTz]);
+    const Eigen::Vector2f expected(camera.focal_px * x.x() / x.z() + camera.cx, camera.focal_px * x.y() / x.z() + camera.cy);
+    ASSERT_LT((frame.vertices_in_image[v] - expected).norm(), 1e-3f) << "vertex " << v;
+    moved = std::max(moved, static_cast<double>((own[v] - mean[v]).norm()));
+  }
+  EXPECT_GT(moved, 0.01) << "a shape other than the mean face's";
 }
 
 TEST(SyntheticSequence, OccluderHidesTheFaceOnlyDuringItsRange) {

@@ -93,6 +93,24 @@ TEST(Trajectory, NoAnimationNoBlinksMeansAStillFace) {
     EXPECT_EQ(b.tail<kAnimationSize>(), rest().tail<kAnimationSize>());
 }
 
+// --start-time: frame f of a motion started S seconds in is frame f + S·fps
+// of the motion from rest (blinks included); frame 0 is then neither frontal
+// nor neutral.
+TEST(Trajectory, AStartTimeShiftsTheMotion) {
+  TrajectoryOptions from_rest;
+  from_rest.frames = 350;
+  const auto whole = make_trajectory(from_rest, rest(), kFaceWidth);
+  TrajectoryOptions later = from_rest;
+  later.frames = 300;
+  later.start_s = 2.0;
+  const auto shifted = make_trajectory(later, rest(), kFaceWidth);
+  ASSERT_EQ(shifted.size(), 300u);
+  for (size_t f = 0; f < shifted.size(); ++f)
+    ASSERT_LT((shifted[f] - whole[f + 50]).cwiseAbs().maxCoeff(), 1e-4f) << "frame " << f;
+  EXPECT_GT((shifted[0] - rest()).head<3>().cwiseAbs().maxCoeff(), 0.5f) << "frame 0 is turned";
+  EXPECT_GT((shifted[0] - rest()).tail<kAnimationSize>().cwiseAbs().maxCoeff(), 0.05f) << "and not neutral";
+}
+
 TEST(Trajectory, CheckRejectsNonsense) {
   const auto rejects = [](auto change) {
     TrajectoryOptions options;
@@ -106,6 +124,7 @@ TEST(Trajectory, CheckRejectsNonsense) {
   rejects([](TrajectoryOptions& o) { o.fps = 0.0; });
   rejects([](TrajectoryOptions& o) { o.animation = NAN; });
   rejects([](TrajectoryOptions& o) { o.blink_rate = -0.1f; });
+  rejects([](TrajectoryOptions& o) { o.start_s = -1.0; });
   EXPECT_NO_THROW(TrajectoryOptions{}.Check());
 }
 

@@ -55,6 +55,12 @@ void add_sequence_options(CLI::App& app, SynthOptions& o, std::string& codec, st
   app.add_option("--animation", t.animation,
                  "Expression amount: scales every unit's range (0: still face)" + both_defaults("1", "0.6"));
   app.add_option("--blink-rate", t.blink_rate, "Blinks per second (0: none)")->capture_default_str();
+  app.add_option("--start-time", t.start_s,
+                 "Seconds into the motion at frame 0 (0: frame 0 is frontal and neutral)")
+      ->capture_default_str();
+  app.add_flag("--own-shape", o.own_shape,
+               "One face: give it a person's own shape units (as each of several faces has) instead of Candide's "
+               "mean face");
   app.add_option("--noise", d.noise_sigma, "Grey-level Gaussian noise sigma (0-255 units)")->capture_default_str();
   app.add_option("--gain-drift", d.gain_drift, "Slow brightness drift, largest relative change (0.2 = +-20%)")
       ->capture_default_str();
