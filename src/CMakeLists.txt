@@ -25,6 +25,7 @@ add_library(facetrack STATIC
   sfi/warp.cpp
   sfi/warp_avx2.cpp
   train/photometric.cpp
+  train/region_visibility.cpp
   train/stages.cpp
   train/tracker_options.cpp
   train/trained_face.cpp

@@ -90,10 +90,10 @@ RegionBaseline unseen_regions() {
 }
 
 RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
-                             const RegionBaseline& baseline, TrackedFrame& frame) {
+                             const RegionBaseline& baseline, TrackedFrame& frame, const RegionVisibility& seen) {
   RegionBaseline correlations = unseen_regions();
   frame.judged_regions = frame.mismatched_regions = 0;
-  frame.worst_region_correlation = 1;
+  frame.worst_region_correlation = frame.worst_update_correlation = 1;
   if (!options.enabled) return correlations;
   const bool side_panels = std::abs(frame.state[kRy]) <= options.side_panel_max_yaw_deg;
   for (int k = 0; k < kSfiRegions; ++k) {
@@ -101,6 +101,8 @@ RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions
     if (!side_panels && (column == 0 || column == kSfiRegionColumns - 1)) continue;
     const RegionCorrelations r = correlations_of(stats, k, options);
     if (std::isnan(r.pooled)) continue;
+    frame.worst_update_correlation = std::min(frame.worst_update_correlation, r.pooled);
+    if (seen[k] < options.min_training_visibility) continue;  // its reference is a grazing view
     // The sudden-fall test watches the region as one, whose correlation
     // noise moves least; light moves it slowly (NaN baselines compare false).
     correlations[k] = r.whole;

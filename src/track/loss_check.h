@@ -12,6 +12,7 @@
 #include "backend/residual_stats.h"
 #include "geometry/camera.h"
 #include "track/tracked_frame.h"
+#include "train/region_visibility.h"
 #include "train/tracker_options.h"
 
 #include <opencv2/core.hpp>
@@ -44,15 +45,19 @@ float pooled_region_correlation(const ResidualStats& stats, int region, const Re
 using RegionBaseline = std::array<float, kSfiRegions>;
 RegionBaseline unseen_regions();
 
-// judged_regions, mismatched_regions and worst_region_correlation of `frame`
+// judged_regions, mismatched_regions, worst_region_correlation and
+// worst_update_correlation of `frame`
 // (its state already set: the yaw decides whether the side panels are judged)
 // from SFI_1's statistics. A judged region mismatches when its
 // pooled_region_correlation is below options.min_correlation, or when its
 // correlation as one (region_correlation of region_sums) is more than
-// options.max_drop below its `baseline`. Returns the latter for each region
-// (NaN where not judged), what the baseline follows.
+// options.max_drop below its `baseline`. Regions the training saw less
+// squarely than options.min_training_visibility (`seen`) are not judged.
+// Returns the correlation as one for each region (NaN where not judged),
+// what the baseline follows.
 RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
-                             const RegionBaseline& baseline, TrackedFrame& frame);
+                             const RegionBaseline& baseline, TrackedFrame& frame,
+                             const RegionVisibility& seen = fully_seen_regions());
 
 // baseline ← baseline + options.baseline_rate·(correlations − baseline) where
 // both are known, the correlation where only it is: after a trusted frame.

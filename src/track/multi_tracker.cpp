@@ -61,6 +61,7 @@ int MultiTracker::add_trained_stream(const FaceGeometry& geometry, const Camera&
   if (pending_) throw std::logic_error("MultiTracker: a stream is added while frames are being tracked");
   Stream stream{geometry, camera, b0, face.training_seconds, frame_size, b0[kTz], b0};
   stream.backend_index = backend_->add_stream(face, geometry, camera, frame_size);
+  stream.seen = face.pose_regions_seen;
   streams_.push_back(std::move(stream));
   return stream_count() - 1;
 }
@@ -100,6 +101,7 @@ void MultiTracker::install(int s) {
     } else {
       backend_->replace_stream(st.backend_index, face);
     }
+    st.seen = face.pose_regions_seen;
   } catch (...) {
     st.training_error = std::current_exception();
   }
@@ -282,7 +284,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     t.normalized_residual = m.normalized_residual;
     // A relocated frame is not compared with the baseline: the face may have changed.
     const RegionBaseline correlations =
-        match_regions(results[i].stats, options_.regions, relocated_[i] ? unseen_regions() : st.regions, t);
+        match_regions(results[i].stats, options_.regions, relocated_[i] ? unseen_regions() : st.regions, t, st.seen);
     judge(s, t, relocated_[i]);
     t.relocated = relocated_[i] || redetected_[i];
     const bool in_place = t.success && !relocated_[i];
@@ -296,7 +298,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     st.redetect = t.success && relocated_[i];
     // Eq. 11 only from frames we trust, and whose every region still matches
     // well: a lost frame would teach x_ref the background, a partly covered one the occluder.
-    st.trusted = t.success && t.worst_region_correlation >= options_.regions.min_update_correlation;
+    st.trusted = t.success && t.worst_update_correlation >= options_.regions.min_update_correlation;
     // Kept through a loss: the frames under an occluder are judged against
     // the regions' level before it.
     if (st.trusted) follow_regions(correlations, options_.regions, st.regions);

@@ -142,6 +142,7 @@ class MultiTracker {
     bool whole_face_lost = false;  // the loss began with every region (or the whole residual) mismatched
     int mismatched_run = 0;   // relocated frames in a row that still did not match
     RegionBaseline regions = unseen_regions();  // SFI_1's region correlations over its recent trusted frames
+    RegionVisibility seen = fully_seen_regions();  // how squarely its training saw each region
     int uniform_run = 0;      // the last of them in a row not partly covered (RecoveryOptions::retrain_after_partial)
     int retrains = 0;
     bool trusted = false;     // the last frame was trusted: its reference update is kept

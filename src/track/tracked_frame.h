@@ -37,6 +37,11 @@ struct TrackedFrame {
   int judged_regions = 0;
   int mismatched_regions = 0;
   float worst_region_correlation = 1;
+  // The same over the regions a grazing training view leaves unjudged too
+  // (RegionLossOptions::min_training_visibility): x_ref follows the frame only
+  // where it is high, so that a reference is not taught a side it never saw
+  // squarely while the track may be off there.
+  float worst_update_correlation = 1;
   // This frame started from a re-detected face: after a loss, or on the
   // frame after such a relocation (MultiTracker's redetect).
   bool relocated = false;

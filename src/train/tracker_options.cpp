@@ -33,6 +33,8 @@ void TrackerOptions::Check() const {
   if (!(regions.covered_correlation > -1.0f && regions.covered_correlation < 1.0f))
     fail("regions.covered_correlation must be in (-1, 1)");
   if (!(regions.max_drop > 0.0f)) fail("regions.max_drop must be positive");
+  if (!(regions.min_training_visibility >= 0.0f && regions.min_training_visibility <= 1.0f))
+    fail("regions.min_training_visibility must be in [0, 1]");
   if (!(regions.baseline_rate > 0.0f && regions.baseline_rate <= 1.0f)) fail("regions.baseline_rate must be in (0, 1]");
   if (!(regions.min_contrast >= 0.0f)) fail("regions.min_contrast must not be negative");
   if (!(regions.side_panel_max_yaw_deg >= 0.0f)) fail("regions.side_panel_max_yaw_deg must not be negative");

@@ -52,6 +52,17 @@ struct RegionLossOptions {
   // of the face seen from 45°) are not judged: the half turned away is seen
   // nearly edge on there, and lit frames at 19–34° of yaw were marked lost.
   float side_panel_max_yaw_deg = 15.0f;
+  // A region whose surface faced the camera at the training pose less
+  // squarely than this (train/region_visibility.h: mean |cos| of the viewing
+  // angle) is not judged until the next training; x_ref still follows a
+  // frame only where it matches too (TrackedFrame::worst_update_correlation).
+  // From a frontal start every SFI_1 region is at 0.60–0.69; from a start at
+  // 23° yaw the far half's are at 0.32–0.45 (the near half's 0.79–0.85), and
+  // they matched later views at 0.1–0.3 while the track was within 1–2%.
+  // 0.5 leaves frontal starts as they are and marks 36 of 300 frames lost
+  // instead of 260 from a turned one, but its error rose from 1.2% to 1.7%
+  // (docs/TRACKING.md, "Starting mid-motion"): off (0) by default.
+  float min_training_visibility = 0.0f;
 };
 
 // What the tracker does after it loses the face, when it has a way to find it

@@ -42,6 +42,7 @@ TrainedFace train_face(const FaceGeometry& geometry, const Camera& camera, const
     }
     out.stages.push_back(std::move(stage));
   }
+  out.pose_regions_seen = region_visibility(geometry, b0, layouts[SfiKind::kPose]);
   out.training_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

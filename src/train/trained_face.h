@@ -9,6 +9,7 @@
 #include "sfi/sfi_sampler.h"
 #include "train/stages.h"
 #include "train/tracker_options.h"
+#include "train/region_visibility.h"
 #include "train/training_set.h"
 
 #include <opencv2/core.hpp>
@@ -33,6 +34,7 @@ struct LinearStage {
 struct TrainedFace {
   std::vector<LinearStage> stages;
   std::array<std::vector<float>, kSfiKindCount> reference;  // x_ref per SFI; empty when unused
+  RegionVisibility pose_regions_seen = fully_seen_regions();  // SFI_1's regions at b0 (train/region_visibility.h)
   double training_seconds = 0;
 };
 

@@ -14,10 +14,12 @@
 #include "test_data.h"
 #include "test_scoring.h"
 #include "track/loss_check.h"
+#include "train/region_visibility.h"
 #include "track/tracker.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -134,6 +136,9 @@ TEST(LossCheck, TheOccluderRulesOptionsAreChecked) {
   EXPECT_NE(message(covered).find("covered_correlation"), std::string::npos) << message(covered);
   covered.regions.covered_correlation = NAN;
   EXPECT_NE(message(covered).find("covered_correlation"), std::string::npos) << message(covered);
+  TrackerOptions seen;
+  seen.regions.min_training_visibility = 1.5f;
+  EXPECT_NE(message(seen).find("min_training_visibility"), std::string::npos) << message(seen);
 }
 
 TEST(LossCheck, RegionsAreJudgedOneByOne) {
@@ -155,6 +160,21 @@ TEST(LossCheck, RegionsAreJudgedOneByOne) {
   off.enabled = false;
   match_regions(stats, off, unseen_regions(), frame);
   EXPECT_EQ(frame.mismatched_regions, 0);
+  // Region 3 seen at a grazing angle in training (min_training_visibility):
+  // not judged, so not a mismatch, but it still keeps x_ref from following.
+  RegionVisibility seen = fully_seen_regions();
+  seen[3] = 0.3f;
+  RegionLossOptions grazing;
+  grazing.min_training_visibility = 0.5f;
+  match_regions(stats, grazing, unseen_regions(), frame, seen);
+  EXPECT_EQ(frame.judged_regions, kSfiRegions - 2);
+  EXPECT_EQ(frame.mismatched_regions, 0);
+  EXPECT_GT(frame.worst_region_correlation, 0.9f);
+  EXPECT_EQ(frame.worst_update_correlation, 0.0f);
+  // Off by default: the same visibility changes nothing.
+  match_regions(stats, RegionLossOptions{}, unseen_regions(), frame, seen);
+  EXPECT_EQ(frame.judged_regions, kSfiRegions - 1);
+  EXPECT_EQ(frame.mismatched_regions, 1);
 }
 
 // A region that still correlates above min_correlation, but far less than
@@ -242,6 +262,83 @@ TEST(SfiRegions, GridCellsOfTheSfiRectangle) {
     EXPECT_GT(count[r], 200) << "region " << r << " covers part of the face";
     for (int k = 0; k < kCellsPerRegion; ++k) EXPECT_EQ(region_of_cell(cell_of_region(r, k)), r);
   }
+}
+
+// How squarely training saw each SFI_1 region (train/region_visibility.h):
+// every region well seen from the front; turned 25°, the half turned away is
+// seen obliquely and the other squarely, and turning the other way swaps the
+// halves (Candide is left-right symmetric).
+TEST(SfiRegions, ATurnedTrainingPoseSeesTheFarHalfObliquely) {
+  const SfiLayout& pose = (*layouts())[SfiKind::kPose];
+  const FaceGeometry geometry(testing::candide(), {});
+  State b = State::Zero();
+  b[kTz] = 4.0f;
+  const RegionVisibility frontal = region_visibility(geometry, b, pose);
+  for (int r = 0; r < kSfiRegions; ++r) {
+    EXPECT_GT(frontal[r], 0.5f) << "region " << r;
+    EXPECT_LT(frontal[r], 0.95f) << "region " << r << ": a face is not a plane";
+  }
+  b[kRy] = 25.0f;
+  const RegionVisibility left = region_visibility(geometry, b, pose);
+  b[kRy] = -25.0f;
+  const RegionVisibility right = region_visibility(geometry, b, pose);
+  // The lowest and highest visibility of the regions of one half (columns 0–1, or 2–3).
+  const auto half = [](const RegionVisibility& v, bool first) {
+    float lo = 1.0f, hi = 0.0f;
+    for (int r = 0; r < kSfiRegions; ++r)
+      if ((r % kSfiRegionColumns < kSfiRegionColumns / 2) == first) lo = std::min(lo, v[r]), hi = std::max(hi, v[r]);
+    return std::pair{lo, hi};
+  };
+  const bool first_half_away = half(left, true).second < half(left, false).first;
+  EXPECT_LT(half(left, first_half_away).second, 0.5f) << "the half turned away";
+  EXPECT_GT(half(left, !first_half_away).first, 0.5f) << "the half turned towards the camera";
+  for (int r = 0; r < kSfiRegions; ++r) {
+    const int mirrored = (kSfiRegionColumns - 1 - r % kSfiRegionColumns) + kSfiRegionColumns * (r / kSfiRegionColumns);
+    EXPECT_NEAR(left[r], right[mirrored], 0.05f) << "region " << r;
+  }
+}
+
+// Trained at a turned head (23° of yaw, mid-expression, a person's own
+// shape), the far half of SFI_1 holds a grazing view that the frontal views
+// later never match: with every region judged most frames are marked lost
+// though the track is right; leaving those regions out
+// (min_training_visibility) marks few, and the track stays on the face.
+TEST(LossRecovery, AStartAtATurnedHeadIsNotLostForTheSideItSawObliquely) {
+  synth::SynthOptions o = sequence_options(1, 100);
+  o.trajectory.max_yaw_deg = 35.0f;
+  o.trajectory.start_s = 7.3;
+  o.own_shape = true;
+  synth::SyntheticSequence seq(testing::candide(), o);
+  const synth::Scene& scene = seq.scene();
+  ASSERT_GT(seq.state(0)[kRy], 20.0f);
+  std::vector<cv::Mat> greys;
+  for (int f = 0; f < seq.frame_count(); ++f) greys.push_back(to_grey(seq.frame(f).bgr));
+  const auto run = [&](float min_training_visibility, double& mean_error) {
+    TrackerOptions options;
+    options.regions.min_training_visibility = min_training_visibility;
+    MultiTracker tracker(options, std::make_unique<CpuBackend>(layouts()), layouts());
+    tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), greys[0]);
+    int lost = 0;
+    mean_error = 0;
+    for (int f = 1; f < seq.frame_count(); ++f) {
+      const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&greys[f], 1))[0];
+      const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
+      print_frame(min_training_visibility > 0 ? "turned, seen regions" : "turned, all regions", f, t, error);
+      lost += !t.success;
+      mean_error += error / (seq.frame_count() - 1);
+    }
+    return lost;
+  };
+  double all_error = 0, seen_error = 0;
+  const int all_lost = run(0.0f, all_error);
+  const int seen_lost = run(0.5f, seen_error);
+  // Measured: 69 and 0 of 99 frames lost, 2.7% and 2.8% mean error.
+  if (std::getenv("CCA_TEST_VERBOSE"))
+    std::printf("lost %d / %d of %d frames, mean error %.4f / %.4f\n", all_lost, seen_lost, seq.frame_count() - 1,
+                all_error, seen_error);
+  EXPECT_LT(seen_lost, all_lost / 2);
+  EXPECT_LT(seen_lost, seq.frame_count() / 5);
+  EXPECT_LT(seen_error, 0.04);
 }
 
 // An occluder 80% of the face wide crosses it. Without a detector the

@@ -240,6 +240,10 @@ int main(int argc, char** argv) {
   app.add_option("--region-correlation", args.tracker.regions.min_correlation,
                  "loss test: a frame is lost when a region of SFI_1 correlates less than this with its reference")
       ->capture_default_str();
+  app.add_option("--region-training-visibility", args.tracker.regions.min_training_visibility,
+                 "loss test: leave out the regions of SFI_1 that training saw less squarely than this (mean |cos| of "
+                 "the viewing angle; 0: judge them all; 0.5 for starts at a turned head)")
+      ->capture_default_str();
   app.add_option("--predict", args.tracker.motion_prediction,
                  "start each frame this fraction of the last frame's head motion ahead (0: at the last state)")
       ->capture_default_str();
