@@ -158,7 +158,7 @@ constexpr std::uint32_t model_texels(std::uint32_t params, std::uint32_t models 
 static_assert(model_texels(3) == 1 && model_texels(4) == 2 && model_texels(6) == 2 && model_texels(15) == 4);
 static_assert(model_texels(4, 2) == 3 && model_texels(5, 2) == 4 && model_texels(6, 2) == 4 && model_texels(3, 2) == 2);
 
-// The word of FACE_BINDING_PIXELS: col | row << 8 | region << 16 | patch << 19.
+// The word of FACE_BINDING_PIXELS: col | row << 8 | cell << 16 | patch << 21.
 constexpr std::uint32_t face_pixel(std::uint32_t col, std::uint32_t row, std::uint32_t cell, std::uint32_t patch) {
   return col | row << FACE_PIXEL_COL_BITS | cell << (FACE_PIXEL_COL_BITS + FACE_PIXEL_ROW_BITS) |
          patch << FACE_PIXEL_PATCH_SHIFT;

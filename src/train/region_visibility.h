@@ -6,7 +6,6 @@
 // reference, which no later view matches: the loss test does not judge it
 // (RegionLossOptions::min_training_visibility).
 
-#include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "sfi/sfi_layout.h"
 #include "sfi/sfi_regions.h"

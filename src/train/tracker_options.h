@@ -59,8 +59,8 @@ struct RegionLossOptions {
   // From a frontal start every SFI_1 region is at 0.60–0.69; from a start at
   // 23° yaw the far half's are at 0.32–0.45 (the near half's 0.79–0.85), and
   // they matched later views at 0.1–0.3 while the track was within 1–2%.
-  // 0.5 leaves frontal starts as they are and marks 36 of 300 frames lost
-  // instead of 260 from a turned one, but its error rose from 1.2% to 1.7%
+  // 0.5 leaves frontal starts as they are and marks 36–41 of 300 frames lost
+  // instead of 257–260 from a turned one, but its error rose from 1.2–1.3% to 1.7%
   // (docs/TRACKING.md, "Starting mid-motion"): off (0) by default.
   float min_training_visibility = 0.0f;
 };

@@ -7,9 +7,9 @@
 #include "geometry/camera.h"
 #include "model/face_geometry.h"
 #include "sfi/sfi_sampler.h"
+#include "train/region_visibility.h"
 #include "train/stages.h"
 #include "train/tracker_options.h"
-#include "train/region_visibility.h"
 #include "train/training_set.h"
 
 #include <opencv2/core.hpp>
