@@ -1,6 +1,7 @@
 #include "track/multi_tracker.h"
 
 #include "track/loss_check.h"
+#include "train/region_visibility.h"
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +24,7 @@ MultiTracker::MultiTracker(const TrackerOptions& options, std::unique_ptr<Tracki
     : options_(options), backend_(std::move(backend)), layouts_(std::move(layouts)), training_threads_(training_threads) {
   options_.Check();
   if (!backend_ || !layouts_) throw std::invalid_argument("the multi-stream tracker needs a backend and SFI layouts");
+  pose_visibility_.emplace((*layouts_)[SfiKind::kPose]);
   if (training_threads_ < 1)
     throw std::invalid_argument("the multi-stream tracker needs at least 1 training thread, not " +
                                 std::to_string(training_threads_));
@@ -302,6 +304,10 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Kept through a loss: the frames under an occluder are judged against
     // the regions' level before it.
     if (st.trusted) follow_regions(correlations, options_.regions, st.regions);
+    if (in_place && sees_more_squarely(st)) {
+      reanchor(s, pending_frames_[i].grey);
+      t.retrained = true;
+    }
     // Found in place and still unlike the reference as a whole (a cut, new
     // light): maybe the face has changed. Not asked of the regions: another
     // face in other light matched 2 of 4 of them (LossRecovery's cut);
@@ -336,6 +342,24 @@ std::vector<MultiTracker::SfiMatch> MultiTracker::match_references(SfiKind sfi, 
   std::vector<SfiMatch> out(streams_.size());
   for (size_t i = 0; i < which.size(); ++i) out[which[i]] = match_of(stats[i], pixels);
   return out;
+}
+
+bool MultiTracker::sees_more_squarely(const Stream& st) const {
+  const float oblique = options_.regions.min_training_visibility, square = options_.regions.reanchor_visibility;
+  if (square <= 0 || *std::min_element(st.seen.begin(), st.seen.end()) >= oblique) return false;
+  const RegionVisibility now = (*pose_visibility_)(st.geometry, st.state);
+  return *std::min_element(now.begin(), now.end()) >= square;
+}
+
+void MultiTracker::reanchor(int s, const cv::Mat& grey) {
+  Stream& st = stream(s);
+  start_training(s, st.state, grey);
+  st.last_good = st.state;
+  st.trusted = false;  // the new reference is this frame's own
+  st.motion.setZero();
+  st.tracked_in_place = false;
+  st.regions = unseen_regions();
+  ++st.retrains;
 }
 
 void MultiTracker::judge(int s, TrackedFrame& t, bool relocated) {

@@ -177,6 +177,11 @@ class MultiTracker {
   // Starts retraining, at their relocated start, the suspects (positions in
   // the batch) whose face has changed.
   void retrain_changed(std::vector<int> suspects, std::span<const State> start, std::span<TrackedFrame> out);
+  // Stream st's model saw some region obliquely and its current state sees
+  // every region squarely (RegionLossOptions::reanchor_visibility).
+  bool sees_more_squarely(const Stream& st) const;
+  // Retrains stream s on this frame at its current state.
+  void reanchor(int s, const cv::Mat& grey);
   // Patch maps of `sfi` for every stream in `which` at its current state.
   void compute_maps(SfiKind sfi, std::span<const int> which);
 
@@ -187,6 +192,7 @@ class MultiTracker {
   std::vector<SfiKind> used_sfis_;  // each SFI the variant's stages use, once
   std::vector<std::vector<int>> stage_params_;
   std::vector<Stream> streams_;
+  std::optional<RegionVisibilityMeter> pose_visibility_;  // of (*layouts_)[SfiKind::kPose]
   Relocator relocator_;
   std::function<void(int)> training_hook_;
   int training_threads_;

@@ -11,6 +11,7 @@
 #include "sfi/sfi_regions.h"
 
 #include <array>
+#include <vector>
 
 namespace face {
 
@@ -19,8 +20,24 @@ using RegionVisibility = std::array<float, kSfiRegions>;
 // Every region fully seen: what a stream with no training pose to go by gets.
 RegionVisibility fully_seen_regions();
 
+// Per pixel of `layout` (any SFI) at state b: the |cos| of its triangle.
+std::vector<float> pixel_facing(const FaceGeometry& geometry, const State& b, const SfiLayout& layout);
+
 // Of `layout`'s regions (SFI_1's) at state b, in [0, 1]; 1 for a region
 // without pixels.
 RegionVisibility region_visibility(const FaceGeometry& geometry, const State& b, const SfiLayout& layout);
+
+// region_visibility() with the pixels' bookkeeping done once, for a check
+// on every frame (MultiTracker's re-anchoring): ~1 µs a call instead of ~30.
+class RegionVisibilityMeter {
+ public:
+  explicit RegionVisibilityMeter(const SfiLayout& layout);  // `layout` must outlive the meter
+  RegionVisibility operator()(const FaceGeometry& geometry, const State& b) const;
+
+ private:
+  const SfiLayout* layout_;
+  std::vector<RegionVisibility> share_;  // per triangle: its share of each region's pixels
+  std::array<bool, kSfiRegions> empty_{};
+};
 
 }  // namespace face

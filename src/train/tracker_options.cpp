@@ -35,6 +35,9 @@ void TrackerOptions::Check() const {
   if (!(regions.max_drop > 0.0f)) fail("regions.max_drop must be positive");
   if (!(regions.min_training_visibility >= 0.0f && regions.min_training_visibility <= 1.0f))
     fail("regions.min_training_visibility must be in [0, 1]");
+  if (!(min_training_facing >= 0.0f && min_training_facing < 0.9f)) fail("min_training_facing must be in [0, 0.9)");
+  if (!(regions.reanchor_visibility >= 0.0f && regions.reanchor_visibility <= 1.0f))
+    fail("regions.reanchor_visibility must be in [0, 1]");
   if (!(regions.baseline_rate > 0.0f && regions.baseline_rate <= 1.0f)) fail("regions.baseline_rate must be in (0, 1]");
   if (!(regions.min_contrast >= 0.0f)) fail("regions.min_contrast must not be negative");
   if (!(regions.side_panel_max_yaw_deg >= 0.0f)) fail("regions.side_panel_max_yaw_deg must not be negative");

@@ -58,11 +58,15 @@ struct RegionLossOptions {
   // frame only where it matches too (TrackedFrame::worst_update_correlation).
   // From a frontal start every SFI_1 region is at 0.60–0.69; from a start at
   // 23° yaw the far half's are at 0.32–0.45 (the near half's 0.79–0.85), and
-  // they matched later views at 0.1–0.3 while the track was within 1–2%.
-  // 0.5 leaves frontal starts as they are and marks 36–41 of 300 frames lost
-  // instead of 257–260 from a turned one, but its error rose from 1.2–1.3% to 1.7%
-  // (docs/TRACKING.md, "Starting mid-motion"): off (0) by default.
-  float min_training_visibility = 0.0f;
+  // they matched later views at 0.1–0.3 while the track was within 1–2%:
+  // judged, 196–267 of 600 frames were marked lost (docs/TRACKING.md,
+  // "A start at a turned head"). 0: judge every region.
+  float min_training_visibility = 0.45f;
+  // A model that saw some region less squarely than min_training_visibility
+  // is trained again on the first frame tracked in place that sees every
+  // region at least this squarely: a turned start, once the head comes
+  // round, gets a model of the whole face. 0: never.
+  float reanchor_visibility = 0.55f;
 };
 
 // What the tracker does after it loses the face, when it has a way to find it
@@ -138,6 +142,14 @@ struct TrackerOptions {
   // moving head.
   float motion_prediction = 0.5f;
   unsigned seed = 1;      // training-grid combinations
+  // Pixels whose surface faced the camera at b0 less squarely than this
+  // (|cos| of the viewing angle, train/region_visibility.h) are left out of
+  // training, so G gives them no weight: x_ref holds a smeared view of them,
+  // which a squarer view later contradicts. It matters from a turned start
+  // (23° of yaw: 1068 of SFI_1's 4720 pixels; ±35° sequences 1.2–1.6% →
+  // 0.7–1.1% of the face width); a frontal start loses a few contour pixels.
+  // 0: every pixel counts.
+  float min_training_facing = 0.3f;
   PerturbationScale perturbation;  // training ranges (paper: ±20°, ±10.5%)
   // Also train each stage on the other groups' states with a zero target, so
   // that the pose model learns to ignore expressions and the expression models

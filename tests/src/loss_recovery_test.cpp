@@ -171,8 +171,10 @@ TEST(LossCheck, RegionsAreJudgedOneByOne) {
   EXPECT_EQ(frame.mismatched_regions, 0);
   EXPECT_GT(frame.worst_region_correlation, 0.9f);
   EXPECT_EQ(frame.worst_update_correlation, 0.0f);
-  // Off by default: the same visibility changes nothing.
-  match_regions(stats, RegionLossOptions{}, unseen_regions(), frame, seen);
+  // With min_training_visibility 0 the same visibility changes nothing.
+  RegionLossOptions every;
+  every.min_training_visibility = 0.0f;
+  match_regions(stats, every, unseen_regions(), frame, seen);
   EXPECT_EQ(frame.judged_regions, kSfiRegions - 1);
   EXPECT_EQ(frame.mismatched_regions, 1);
 }
@@ -300,10 +302,12 @@ TEST(SfiRegions, ATurnedTrainingPoseSeesTheFarHalfObliquely) {
 
 // Trained at a turned head (23° of yaw, mid-expression, a person's own
 // shape), the far half of SFI_1 holds a grazing view that the frontal views
-// later never match: with every region judged most frames are marked lost
-// though the track is right; leaving those regions out
-// (min_training_visibility) marks few, and the track stays on the face.
-TEST(LossRecovery, AStartAtATurnedHeadIsNotLostForTheSideItSawObliquely) {
+// later never match. With every pixel trained and every region judged, most
+// frames are marked lost though the track is right. By default those pixels
+// get no weight in G (min_training_facing), those regions are not judged
+// (min_training_visibility), and the model is trained again once the head
+// has come round (reanchor_visibility): few frames lost, no worse a track.
+TEST(LossRecovery, AStartAtATurnedHeadIsRetrainedOnceTheHeadComesRound) {
   synth::SynthOptions o = sequence_options(1, 100);
   o.trajectory.max_yaw_deg = 35.0f;
   o.trajectory.start_s = 7.3;
@@ -313,32 +317,62 @@ TEST(LossRecovery, AStartAtATurnedHeadIsNotLostForTheSideItSawObliquely) {
   ASSERT_GT(seq.state(0)[kRy], 20.0f);
   std::vector<cv::Mat> greys;
   for (int f = 0; f < seq.frame_count(); ++f) greys.push_back(to_grey(seq.frame(f).bgr));
-  const auto run = [&](float min_training_visibility, double& mean_error) {
-    TrackerOptions options;
-    options.regions.min_training_visibility = min_training_visibility;
+  struct Run {
+    int lost = 0;
+    double mean_error = 0;
+    std::vector<int> retrained;  // frames
+  };
+  const auto run = [&](const TrackerOptions& options, const char* label) {
     MultiTracker tracker(options, std::make_unique<CpuBackend>(layouts()), layouts());
     tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), greys[0]);
-    int lost = 0;
-    mean_error = 0;
+    Run r;
     for (int f = 1; f < seq.frame_count(); ++f) {
       const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&greys[f], 1))[0];
       const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
-      print_frame(min_training_visibility > 0 ? "turned, seen regions" : "turned, all regions", f, t, error);
-      lost += !t.success;
-      mean_error += error / (seq.frame_count() - 1);
+      print_frame(label, f, t, error);
+      r.lost += !t.success;
+      r.mean_error += error / (seq.frame_count() - 1);
+      if (t.retrained) r.retrained.push_back(f);
     }
-    return lost;
+    EXPECT_EQ(tracker.retrain_count(0), static_cast<int>(r.retrained.size()));
+    return r;
   };
-  double all_error = 0, seen_error = 0;
-  const int all_lost = run(0.0f, all_error);
-  const int seen_lost = run(0.5f, seen_error);
-  // Measured: 69 and 0 of 99 frames lost, 2.7% and 2.8% mean error.
+  TrackerOptions every;
+  every.min_training_facing = 0.0f;
+  every.regions.min_training_visibility = 0.0f;
+  every.regions.reanchor_visibility = 0.0f;
+  const Run judged = run(every, "turned, every pixel and region");
+  const Run defaults = run(TrackerOptions{}, "turned, defaults");
   if (std::getenv("CCA_TEST_VERBOSE"))
-    std::printf("lost %d / %d of %d frames, mean error %.4f / %.4f\n", all_lost, seen_lost, seq.frame_count() - 1,
-                all_error, seen_error);
-  EXPECT_LT(seen_lost, all_lost / 2);
-  EXPECT_LT(seen_lost, seq.frame_count() / 5);
-  EXPECT_LT(seen_error, 0.04);
+    std::printf("lost %d / %d of %d frames, mean error %.4f / %.4f, retrained at %d\n", judged.lost, defaults.lost,
+                seq.frame_count() - 1, judged.mean_error, defaults.mean_error,
+                defaults.retrained.empty() ? -1 : defaults.retrained[0]);
+  EXPECT_TRUE(judged.retrained.empty());
+  EXPECT_LT(defaults.lost, judged.lost / 2);
+  EXPECT_LT(defaults.lost, seq.frame_count() / 5);
+  // Measured: 69 and 0 of 99 frames lost, 2.7% and 1.1% of the face width.
+  EXPECT_LT(defaults.mean_error, 0.8 * judged.mean_error);
+  // Once, where the head faces the camera again (reanchor_visibility 0.55
+  // is reached within about 10° of frontal).
+  ASSERT_EQ(defaults.retrained.size(), 1u);
+  EXPECT_LT(std::abs(seq.state(defaults.retrained[0])[kRy]), 10.0f);
+}
+
+// A frontal start sees every region squarely: nothing is retrained, and the
+// pixels left out of training are few.
+TEST(LossRecovery, AFrontalStartIsNotRetrained) {
+  synth::SynthOptions o = sequence_options(1, 60);
+  o.trajectory.max_yaw_deg = 35.0f;
+  synth::SyntheticSequence seq(testing::candide(), o);
+  const synth::Scene& scene = seq.scene();
+  ASSERT_LT(std::abs(seq.state(0)[kRy]), 1.0f);
+  MultiTracker tracker(TrackerOptions{}, std::make_unique<CpuBackend>(layouts()), layouts());
+  tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), to_grey(seq.frame(0).bgr));
+  for (int f = 1; f < seq.frame_count(); ++f) {
+    const cv::Mat grey = to_grey(seq.frame(f).bgr);
+    EXPECT_FALSE(tracker.track(std::span<const cv::Mat>(&grey, 1))[0].retrained) << "frame " << f;
+  }
+  EXPECT_EQ(tracker.retrain_count(0), 0);
 }
 
 // An occluder 80% of the face wide crosses it. Without a detector the

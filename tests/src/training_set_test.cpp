@@ -10,6 +10,7 @@
 #include "synth/texture_space.h"
 #include "test_data.h"
 #include "sfi/sfi_sampler.h"
+#include "train/region_visibility.h"
 #include "train/trained_face.h"
 #include "train/training_set.h"
 
@@ -209,6 +210,53 @@ TEST(TrainedFace, AScratchUsedBeforeGivesTheSameModelAsNone) {
     }
     EXPECT_EQ(reused.reference, fresh.reference);
   }
+}
+
+// Trained at a turned head, the pixels whose surface faced the camera less
+// squarely than min_training_facing get no weight: their rows of G (and of
+// the refinement's G) are zero, every other row is not, and they lie on the
+// half of the face turned away. With 0 every pixel has weight.
+TEST(TrainedFace, PixelsSeenObliquelyGetNoWeight) {
+  const Face& f = rendered_face();
+  const TrackerOptions options;
+  ASSERT_GT(options.min_training_facing, 0.0f);
+  TrackerOptions every = options;
+  every.min_training_facing = 0.0f;
+  auto zero_rows = [](const Eigen::MatrixXf& g, int i) { return g.row(i).cwiseAbs().maxCoeff() == 0.0f; };
+  std::array<int, 2> far_side{};  // per turn: which half of SFI_1 holds most oblique pixels
+  for (int turn : {0, 1}) {
+    SCOPED_TRACE(turn == 0 ? "turned +23°" : "turned −23°");
+    State turned = f.b0;
+    turned[kRy] += turn == 0 ? 23.0f : -23.0f;
+    cv::Mat colour, grey;
+    f.scene->render(turned, colour);
+    cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+    const TrainedFace masked = train_face(f.scene->geometry(), f.scene->camera(), turned, grey, options, *f.layouts);
+    const TrainedFace all = train_face(f.scene->geometry(), f.scene->camera(), turned, grey, every, *f.layouts);
+    for (std::size_t k = 0; k < masked.stages.size(); ++k) {
+      const LinearStage& stage = masked.stages[k];
+      const SfiLayout& layout = (*f.layouts)[stage.sfi];
+      const std::vector<float> facing = pixel_facing(f.scene->geometry(), turned, layout);
+      int oblique = 0, wrong = 0, unweighted_all = 0;
+      std::array<int, 2> halves{};
+      for (int i = 0; i < layout.pixel_count(); ++i) {
+        const bool left_out = facing[static_cast<std::size_t>(i)] < options.min_training_facing;
+        oblique += left_out;
+        wrong += left_out != zero_rows(stage.regression.G, i) || left_out != zero_rows(stage.refinement.G, i);
+        unweighted_all += zero_rows(all.stages[k].regression.G, i);
+        if (left_out) ++halves[layout.col[static_cast<std::size_t>(i)] < 0.5f * static_cast<float>(layout.width) ? 0 : 1];
+      }
+      EXPECT_EQ(wrong, 0) << layout.name << ": rows of G whose weight does not follow the facing";
+      EXPECT_EQ(unweighted_all, 0) << layout.name;
+      if (stage.sfi == SfiKind::kPose) {
+        EXPECT_GT(oblique, layout.pixel_count() / 20) << layout.name;
+        const int side = halves[0] > halves[1] ? 0 : 1;
+        EXPECT_GT(halves[side], 9 * halves[1 - side]) << layout.name;
+        far_side[turn] = side;
+      }
+    }
+  }
+  EXPECT_NE(far_side[0], far_side[1]) << "turned the other way, the other half is seen obliquely";
 }
 
 }  // namespace

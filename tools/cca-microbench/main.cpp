@@ -11,6 +11,7 @@
 #include "sfi/sfi_sampler.h"
 #include "sfi/warp_avx2.h"
 #include "track/tracker.h"
+#include "train/region_visibility.h"
 
 #include <benchmark/benchmark.h>
 
@@ -137,6 +138,17 @@ void BM_TrackFrame(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The host's per-frame check of a stream trained at a turned head, until its
+// re-anchoring (RegionLossOptions::reanchor_visibility).
+void BM_RegionVisibility(benchmark::State& state) {
+  Fixture& f = Fixture::get();
+  State turned = f.b0;
+  turned[kRy] = 23.0f;
+  const RegionVisibilityMeter meter((*f.layouts)[SfiKind::kPose]);
+  for (auto _ : state) benchmark::DoNotOptimize(meter(f.geometry, turned));
+  state.SetLabel("SFI_1, 23 degrees of yaw");
+}
+
 // What splitting one backend call over the pool costs: waking the other
 // workers and waiting for them, around chunks that do nothing (wall time).
 void BM_ThreadPoolRun(benchmark::State& state) {
@@ -153,6 +165,7 @@ BENCHMARK(BM_ResidualTimesG)->Args({0, 6})->Args({1, 5})->Args({2, 4});
 BENCHMARK(BM_SolveScalar)->Args({0, 6})->Args({1, 5})->Args({2, 4});
 BENCHMARK(BM_SolveAvx2Fused)->Args({0, 6})->Args({1, 5})->Args({2, 4});
 BENCHMARK(BM_TrackFrame)->ArgsProduct({{1, 2, 3}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RegionVisibility);
 BENCHMARK(BM_ThreadPoolRun)->Arg(1)->Arg(2)->UseRealTime();
 
 }  // namespace

@@ -242,7 +242,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--region-training-visibility", args.tracker.regions.min_training_visibility,
                  "loss test: leave out the regions of SFI_1 that training saw less squarely than this (mean |cos| of "
-                 "the viewing angle; 0: judge them all; 0.5 for starts at a turned head)")
+                 "the viewing angle; 0: judge them all)")
+      ->capture_default_str();
+  app.add_option("--min-training-facing", args.tracker.min_training_facing,
+                 "training: leave out the pixels whose surface faced the camera at the start less squarely than this "
+                 "(|cos| of the viewing angle; 0: train on every pixel)")
+      ->capture_default_str();
+  app.add_option("--reanchor-visibility", args.tracker.regions.reanchor_visibility,
+                 "retrain a model that saw part of the face less squarely than --region-training-visibility on the "
+                 "first frame tracked in place that sees every region at least this squarely (0: never)")
       ->capture_default_str();
   app.add_option("--predict", args.tracker.motion_prediction,
                  "start each frame this fraction of the last frame's head motion ahead (0: at the last state)")
