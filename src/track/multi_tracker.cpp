@@ -304,7 +304,9 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Kept through a loss: the frames under an occluder are judged against
     // the regions' level before it.
     if (st.trusted) follow_regions(correlations, options_.regions, st.regions);
-    if (in_place && sees_more_squarely(st)) {
+    // Only where the face is all there: the new x_ref is this frame's.
+    constexpr float kWholeFace = 0.95f;
+    if (in_place && t.valid_fraction >= kWholeFace && sees_more_squarely(st)) {
       reanchor(s, pending_frames_[i].grey);
       t.retrained = true;
     }

@@ -63,9 +63,9 @@ struct RegionLossOptions {
   // "A start at a turned head"). 0: judge every region.
   float min_training_visibility = 0.45f;
   // A model that saw some region less squarely than min_training_visibility
-  // is trained again on the first frame tracked in place that sees every
-  // region at least this squarely: a turned start, once the head comes
-  // round, gets a model of the whole face. 0: never.
+  // is trained again on the first frame tracked in place, with 95% of SFI_1
+  // in the frame, that sees every region at least this squarely: a turned
+  // start, once the head comes round, gets a model of the whole face. 0: never.
   float reanchor_visibility = 0.55f;
 };
 
