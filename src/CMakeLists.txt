@@ -40,6 +40,7 @@ add_library(facetrack STATIC
   track/multi_tracker.cpp
   track/photometric_backend.cpp
   track/tracker.cpp
+  track/training_memory.cpp
   track/training_workers.cpp
   init/init_fit.cpp
   init/landmark_sequence_fit.cpp

@@ -1,4 +1,4 @@
-foreach(t model model_locator geometry sfi)
+foreach(t model model_locator geometry sfi training_memory)
   cca_add_test(${t}_test SOURCES ${t}_test.cpp LIBS facetrack)
 endforeach()
 cca_add_test(tracker_test SOURCES tracker_test.cpp LIBS cca_test_scene)

@@ -13,6 +13,7 @@
 #include "common/tool_main.h"
 #include "model/model_locator.h"
 #include "model/wfm_parser.h"
+#include "track/training_memory.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -225,6 +226,7 @@ int run(Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  face::keep_freed_training_memory();  // a start-up speed-up only: nothing to say where it has no effect
   Arguments args;
   CLI::App app{"Tracked frames per second of the multi-stream tracker on the CPU and Vulkan backends, side by side."};
   app.add_option("--streams", args.streams, "stream counts to run, e.g. 1,8,64,256")->delimiter(',')->capture_default_str()

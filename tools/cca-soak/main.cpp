@@ -13,6 +13,7 @@
 #include "model/wfm_parser.h"
 #include "init/init_fit.h"
 #include "track/multi_tracker.h"
+#include "track/training_memory.h"
 
 #include <chrono>
 #include <cstdio>
@@ -127,6 +128,7 @@ int run(const Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  face::keep_freed_training_memory();  // a start-up speed-up only: nothing to say where it has no effect
   Arguments args;
   CLI::App app{"Soak test: tracks N streams over a long video (decoded frame by frame, looped if --frames is "
                "longer) and samples the process's resident memory (RSS) every K frames, to show it stays flat."};

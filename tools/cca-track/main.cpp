@@ -17,6 +17,7 @@
 #include "track/photometric_backend.h"
 #include "track_loop.h"
 #include "video_job.h"
+#include "track/training_memory.h"
 
 #include <algorithm>
 #include <iostream>
@@ -155,6 +156,7 @@ int run(Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  face::keep_freed_training_memory();  // a start-up speed-up only: nothing to say where it has no effect
   Arguments args;
   CLI::App app{"Tracks 3-D head pose and 9 facial animation units through videos with the linear CCA tracker of "
                "Ybanez Zepeda, Davoine and Charbit, trained on each video's first frame. Several inputs are "
