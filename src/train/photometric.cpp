@@ -21,6 +21,7 @@ int basis_size(PhotometricBasis basis) {
     case PhotometricBasis::kNone: return 0;
     case PhotometricBasis::kGainOffset: return 2;
     case PhotometricBasis::kGradient: return 6;
+    case PhotometricBasis::kSideGradient: return 4;
     case PhotometricBasis::kRegions: return 6;
   }
   throw std::invalid_argument("unknown photometric basis");
@@ -34,6 +35,7 @@ void basis_at(PhotometricBasis basis, const SfiPhotometry& p, std::span<const fl
     case PhotometricBasis::kNone: return;
     case PhotometricBasis::kGainOffset: b[0] = 1.0, b[1] = x; return;
     case PhotometricBasis::kGradient: b = {1.0, u, v, x, u * x, v * x}; return;
+    case PhotometricBasis::kSideGradient: b = {1.0, u, x, u * x, 0.0, 0.0}; return;
     case PhotometricBasis::kRegions: {
       b.fill(0.0);
       const int band = band_of(p.u[i]);
@@ -57,9 +59,10 @@ PhotometricBasis parse_photometric_basis(std::string_view name) {
   if (name == "none") return PhotometricBasis::kNone;
   if (name == "gain") return PhotometricBasis::kGainOffset;
   if (name == "gradient") return PhotometricBasis::kGradient;
+  if (name == "side-gradient") return PhotometricBasis::kSideGradient;
   if (name == "regions") return PhotometricBasis::kRegions;
-  throw std::invalid_argument("photometric basis must be none, gain, gradient or regions (got '" + std::string(name) +
-                              "')");
+  throw std::invalid_argument("photometric basis must be none, gain, gradient, side-gradient or regions (got '" +
+                              std::string(name) + "')");
 }
 
 std::string_view photometric_basis_name(PhotometricBasis basis) {
@@ -67,6 +70,7 @@ std::string_view photometric_basis_name(PhotometricBasis basis) {
     case PhotometricBasis::kNone: return "none";
     case PhotometricBasis::kGainOffset: return "gain";
     case PhotometricBasis::kGradient: return "gradient";
+    case PhotometricBasis::kSideGradient: return "side-gradient";
     case PhotometricBasis::kRegions: return "regions";
   }
   throw std::invalid_argument("unknown photometric basis");
@@ -83,8 +87,9 @@ void PhotometricOptions::Check() const {
 }
 
 PhotometricBasis basis_for(PhotometricBasis basis, SfiKind sfi) {
-  if (sfi != SfiKind::kPose && (basis == PhotometricBasis::kGradient || basis == PhotometricBasis::kRegions))
-    return PhotometricBasis::kGainOffset;
+  if (sfi == SfiKind::kPose) return basis;
+  if (basis == PhotometricBasis::kGradient) return PhotometricBasis::kSideGradient;
+  if (basis == PhotometricBasis::kRegions) return PhotometricBasis::kGainOffset;
   return basis;
 }
 
@@ -174,15 +179,17 @@ std::vector<BrightnessChange> draw_changes(const PhotometricOptions& options, in
   const auto uniform = [&](float bound) {
     return bound * (2.0f * static_cast<float>(rng() >> 8) / 16777216.0f - 1.0f);
   };
-  const bool gradients = options.augment_basis == PhotometricBasis::kGradient;
+  const bool side = options.augment_basis == PhotometricBasis::kGradient ||
+                    options.augment_basis == PhotometricBasis::kSideGradient;
+  const bool vertical = options.augment_basis == PhotometricBasis::kGradient;
   std::vector<BrightnessChange> out(static_cast<std::size_t>(count));
   for (BrightnessChange& c : out) {
     for (int b = 0; b < 3; ++b) {
       c.gain[b] = uniform(options.augment_gain);
       c.offset[b] = uniform(options.augment_offset);
     }
-    c.slope_u = gradients ? uniform(options.augment_gradient) : 0.0f;
-    c.slope_v = gradients ? uniform(options.augment_gradient) : 0.0f;
+    c.slope_u = side ? uniform(options.augment_gradient) : 0.0f;
+    c.slope_v = vertical ? uniform(options.augment_gradient) : 0.0f;
   }
   return out;
 }
@@ -230,7 +237,7 @@ cca::LowRankRows brightness_training_factors(const PhotometricOptions& options, 
   // L(x) − x = Σ_a c_a·φ_a(x): the images φ_a and each row's c_a.
   const PhotometricBasis kind = options.augment_basis;
   const int bands = kind == PhotometricBasis::kRegions ? 3 : 1;
-  const int slopes = kind == PhotometricBasis::kGradient ? 2 : 0;
+  const int slopes = kind == PhotometricBasis::kGradient ? 2 : kind == PhotometricBasis::kSideGradient ? 1 : 0;
   const int r = 2 * bands + slopes;  // gains, offsets, then slopes
   cca::LowRankRows out;
   out.basis = Eigen::MatrixXf::Zero(r, static_cast<Eigen::Index>(n));
@@ -240,10 +247,8 @@ cca::LowRankRows brightness_training_factors(const PhotometricOptions& options, 
     const int b = bands == 3 ? band_of(photometry.u[i]) : 0;
     out.basis(b, col) = x_ref[i];
     out.basis(bands + b, col) = 1.0f;
-    if (slopes) {
-      out.basis(2 * bands, col) = photometry.u[i] * x_ref[i];
-      out.basis(2 * bands + 1, col) = photometry.v[i] * x_ref[i];
-    }
+    if (slopes > 0) out.basis(2 * bands, col) = photometry.u[i] * x_ref[i];
+    if (slopes > 1) out.basis(2 * bands + 1, col) = photometry.v[i] * x_ref[i];
   }
   // The projection is linear and the same for every row: project the images.
   std::vector<float> image(n);
@@ -259,10 +264,8 @@ cca::LowRankRows brightness_training_factors(const PhotometricOptions& options, 
       out.coefficients(row, b) = c.gain[b];
       out.coefficients(row, bands + b) = c.offset[b];
     }
-    if (slopes) {
-      out.coefficients(row, 2 * bands) = c.slope_u;
-      out.coefficients(row, 2 * bands + 1) = c.slope_v;
-    }
+    if (slopes > 0) out.coefficients(row, 2 * bands) = c.slope_u;
+    if (slopes > 1) out.coefficients(row, 2 * bands + 1) = c.slope_v;
   }
   out.targets = Eigen::MatrixXd::Zero(count, outputs);
   return out;

@@ -12,14 +12,18 @@ namespace face {
 //   kGainOffset: 1, x_ref                   — global gain and offset;
 //   kGradient:   1, u, v, x_ref, u·x_ref, v·x_ref — plus linear gradients across the
 //                face (u, v: the pixel's neutral-model x, y over the face's half width, height);
+//   kSideGradient: 1, u, x_ref, u·x_ref — the side-to-side gradient alone;
 //   kRegions:    1, x_ref on each of three vertical bands of the face (u < −⅓, |u| ≤ ⅓, u > ⅓).
-// The eye and mouth SFIs (SFI_2, SFI_3) cover small parts of the face, where
-// light is about even but where a gradient or a band looks like an expression
-// (lids, brows and jaw move texture up and down): they get kGainOffset when
-// kGradient or kRegions is asked for (basis_for).
-enum class PhotometricBasis { kNone, kGainOffset, kGradient, kRegions };
+// The eye and mouth SFIs (SFI_2, SFI_3) cover small parts of the face where
+// a gradient from top to bottom, or a band, looks like an expression (lids,
+// brows and jaw move texture up and down): they get kSideGradient when
+// kGradient is asked for, kGainOffset for kRegions (basis_for). Light from
+// one side still crosses them: without it a side light sweeping ±40% across
+// the photo face read as a jaw drop of up to 1 (docs/TRACKING.md, "The
+// changing-light target with today's defaults").
+enum class PhotometricBasis { kNone, kGainOffset, kGradient, kSideGradient, kRegions };
 
-// "none", "gain", "gradient", "regions"; throws std::invalid_argument otherwise.
+// "none", "gain", "gradient", "side-gradient", "regions"; throws std::invalid_argument otherwise.
 PhotometricBasis parse_photometric_basis(std::string_view name);
 std::string_view photometric_basis_name(PhotometricBasis basis);
 

@@ -68,6 +68,7 @@ TEST(Photometry, EachBasisRemovesExactlyTheChangesItSpans) {
   const Sfi sfi;
   const auto gain_offset = sfi.change([](float, float) { return 0.25f; }, [](float) { return -0.07f; });
   const auto gradient = sfi.change([](float u, float v) { return 0.1f + 0.3f * u - 0.2f * v; }, [](float u) { return 0.05f * u; });
+  const auto side = sfi.change([](float u, float) { return 0.1f + 0.3f * u; }, [](float u) { return 0.05f * u; });
   const auto bands = sfi.change([](float u, float) { return u < -1.0f / 3.0f ? -0.3f : (u > 1.0f / 3.0f ? 0.2f : 0.05f); },
                                 [](float) { return 0.0f; });
   const auto projected = [&](PhotometricBasis basis, std::vector<float> r) {
@@ -82,6 +83,10 @@ TEST(Photometry, EachBasisRemovesExactlyTheChangesItSpans) {
   EXPECT_LT(projected(PhotometricBasis::kGradient, gradient), 1e-5);
   EXPECT_GT(projected(PhotometricBasis::kGainOffset, gradient), 0.2 * before) << "a gradient is not a gain";
   EXPECT_LT(projected(PhotometricBasis::kRegions, bands), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kSideGradient, gain_offset), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kSideGradient, side), 1e-5);
+  EXPECT_LT(projected(PhotometricBasis::kGradient, side), 1e-5);
+  EXPECT_GT(projected(PhotometricBasis::kSideGradient, gradient), 0.2 * before) << "nor is one from top to bottom";
   EXPECT_EQ(projected(PhotometricBasis::kNone, gradient), before);
 }
 
@@ -138,7 +143,12 @@ TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
   bad.augment_basis = PhotometricBasis::kNone;
   EXPECT_THROW(bad.Check(), std::invalid_argument);
   EXPECT_THROW(parse_photometric_basis("sunlight"), std::invalid_argument);
-  EXPECT_EQ(parse_photometric_basis(photometric_basis_name(PhotometricBasis::kRegions)), PhotometricBasis::kRegions);
+  for (const PhotometricBasis basis : {PhotometricBasis::kNone, PhotometricBasis::kGainOffset, PhotometricBasis::kGradient,
+                                       PhotometricBasis::kSideGradient, PhotometricBasis::kRegions})
+    EXPECT_EQ(parse_photometric_basis(photometric_basis_name(basis)), basis);
+  EXPECT_EQ(basis_for(PhotometricBasis::kGradient, SfiKind::kPose), PhotometricBasis::kGradient);
+  EXPECT_EQ(basis_for(PhotometricBasis::kGradient, SfiKind::kLowerFace), PhotometricBasis::kSideGradient);
+  EXPECT_EQ(basis_for(PhotometricBasis::kRegions, SfiKind::kUpperFace), PhotometricBasis::kGainOffset);
 }
 
 // The factors training uses (brightness_training_factors) give the rows the
@@ -147,7 +157,7 @@ TEST(Photometry, TrainingRowsAreBrightnessChangesWithZeroTargets) {
 TEST(Photometry, FactoredTrainingRowsAreThePixelByPixelRows) {
   const Sfi sfi;
   for (const PhotometricBasis augment : {PhotometricBasis::kGainOffset, PhotometricBasis::kGradient,
-                                         PhotometricBasis::kRegions}) {
+                                         PhotometricBasis::kSideGradient, PhotometricBasis::kRegions}) {
     for (const PhotometricBasis normalize : {PhotometricBasis::kNone, PhotometricBasis::kGainOffset}) {
       SCOPED_TRACE(::testing::Message() << photometric_basis_name(augment) << ", normalize "
                                         << photometric_basis_name(normalize));
@@ -254,6 +264,44 @@ TEST(PhotometricTracking, BrightnessRowsTrackALightSweep) {
   EXPECT_LT(mean, 0.015);
   EXPECT_LT(worst, 0.04);
   EXPECT_EQ(lost, 0);
+}
+
+// A still face lit from one side (its grey levels scaled by 1 + 0.4·u
+// across the face, u from −1 at one edge to 1 at the other): the mouth and
+// eye models, trained with side-to-side gradients (kSideGradient), do not
+// read it as an expression; trained with gains and offsets only they did.
+TEST(PhotometricTracking, LightFromOneSideIsNotReadAsAnExpression) {
+  const BrighterFrame still(1.0f);
+  const FaceGeometry geometry(testing::candide(), {});
+  const State b0 = still.sequence.state(0);
+  const Camera& camera = still.sequence.scene().camera();
+  std::vector<Eigen::Vector2f> vertices;
+  geometry.vertices_in_image(b0, camera, vertices);
+  float lo = 1e9f, hi = -1e9f;
+  for (const auto& p : vertices) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  cv::Mat lit = still.first.clone();
+  for (int y = 0; y < lit.rows; ++y)
+    for (int x = 0; x < lit.cols; ++x) {
+      const float u = std::clamp((2.0f * static_cast<float>(x) - lo - hi) / (hi - lo), -1.0f, 1.0f);
+      lit.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(lit.at<std::uint8_t>(y, x) * (1.0f + 0.4f * u));
+    }
+  const auto layouts = SfiLayouts::build(testing::candide());
+  const auto expression_read = [&](const TrackerOptions& options) {
+    Tracker tracker(geometry, camera, b0, still.first, options, layouts);
+    State b = b0;
+    for (int f = 0; f < 10; ++f) b = tracker.track(lit).state;  // the same frame until it settles
+    return (b - b0).tail<kAnimationSize>().cwiseAbs().maxCoeff();
+  };
+  TrackerOptions gains_only;
+  gains_only.photometric.augment_basis = PhotometricBasis::kGainOffset;
+  const double with_gradients = expression_read(TrackerOptions{});
+  const double without = expression_read(gains_only);
+  std::printf("side light read as an expression (largest unit): gradient rows %.3f, gain rows only %.3f\n",
+              with_gradients, without);
+  EXPECT_GT(without, 0.1) << "gains alone read the side light as an expression (else this test shows nothing)";
+  EXPECT_LT(with_gradients, without / 3);
+  // Measured: 0.002; 0.069 with gains and offsets alone in the mouth and eye models.
+  EXPECT_LT(with_gradients, 0.02);
 }
 
 TEST(PhotometricTracking, PrototypeBackendWithoutABasisIsTheScalarCpuBackend) {

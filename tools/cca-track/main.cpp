@@ -276,14 +276,15 @@ int main(int argc, char** argv) {
                  "zero-target training rows of brightness changes per stage: G learns to ignore changes of light (0: none, as the paper)")
       ->capture_default_str();
   app.add_option("--photometric-augment", args.photometric_augment,
-                 "what those rows change: gain (gain, offset), gradient (also linear gradients), regions (per band)")
+                 "what those rows change: gain (gain, offset), gradient (also linear gradients; side to side only in the eye "
+                 "and mouth models), side-gradient (side to side only), regions (per band)")
       ->capture_default_str();
   app.add_option("--photometric-normalize", args.photometric_normalize,
-                 "project a brightness basis (none, gain, gradient, regions) out of every residual, in training and "
+                 "project a brightness basis (none, gain, gradient, side-gradient, regions) out of every residual, in training and "
                  "tracking; CPU prototype backend")
       ->capture_default_str();
   app.add_option("--photometric-stats", args.photometric_stats,
-                 "project it out of the loss test's residual only (none, gain, gradient, regions); CPU prototype")
+                 "project it out of the loss test's residual only (none, gain, gradient, side-gradient, regions); CPU prototype")
       ->capture_default_str();
   face::tools::add_profile_option(app, args.profile_json);
   app.add_option("--frames", args.max_frames, "track at most this many frames of each input (0: all)")->check(CLI::NonNegativeNumber);
