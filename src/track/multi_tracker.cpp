@@ -307,7 +307,7 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // Only where the face is all there: the new x_ref is this frame's.
     constexpr float kWholeFace = 0.95f;
     if (in_place && t.valid_fraction >= kWholeFace && sees_more_squarely(st)) {
-      reanchor(s, pending_frames_[i].grey);
+      retrain_at(s, st.state, pending_frames_[i].grey);
       t.retrained = true;
     }
     // Found in place and still unlike the reference as a whole (a cut, new
@@ -353,10 +353,11 @@ bool MultiTracker::sees_more_squarely(const Stream& st) const {
   return *std::min_element(now.begin(), now.end()) >= square;
 }
 
-void MultiTracker::reanchor(int s, const cv::Mat& grey) {
+void MultiTracker::retrain_at(int s, const State& b0, const cv::Mat& grey) {
   Stream& st = stream(s);
-  start_training(s, st.state, grey);
-  st.last_good = st.state;
+  start_training(s, b0, grey);
+  st.state = st.last_good = b0;
+  st.lost_run = st.mismatched_run = st.uniform_run = 0;
   st.trusted = false;  // the new reference is this frame's own
   st.motion.setZero();
   st.tracked_in_place = false;
@@ -423,14 +424,7 @@ void MultiTracker::retrain_changed(std::vector<int> suspects, std::span<const St
       continue;
     // Trained beside the tracking of the others; the stream sits out until
     // its new model is in (install()), and then starts from here.
-    start_training(s, start[i], pending_frames_[static_cast<std::size_t>(i)].grey);
-    st.state = st.last_good = start[i];
-    st.lost_run = st.mismatched_run = st.uniform_run = 0;
-    st.trusted = false;  // the new reference is this frame's own
-    st.motion.setZero();
-    st.tracked_in_place = false;
-    st.regions = unseen_regions();
-    ++st.retrains;
+    retrain_at(s, start[i], pending_frames_[static_cast<std::size_t>(i)].grey);
     out[i].retrained = true;
   }
 }

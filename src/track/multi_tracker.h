@@ -180,8 +180,9 @@ class MultiTracker {
   // Stream st's model saw some region obliquely and its current state sees
   // every region squarely (RegionLossOptions::reanchor_visibility).
   bool sees_more_squarely(const Stream& st) const;
-  // Retrains stream s on this frame at its current state.
-  void reanchor(int s, const cv::Mat& grey);
+  // Retrains stream s on `grey` at b0, from which it goes on once the new
+  // model is in: its loss bookkeeping, motion and region baseline start again.
+  void retrain_at(int s, const State& b0, const cv::Mat& grey);
   // Patch maps of `sfi` for every stream in `which` at its current state.
   void compute_maps(SfiKind sfi, std::span<const int> which);
 

@@ -296,7 +296,8 @@ int BrightnessTraining::rows() const { return options_.augment_states; }
 
 cca::LowRankRows BrightnessTraining::factored_rows(std::span<const float> x_ref, unsigned seed, int outputs) const {
   if (rows() == 0) {
-    cca::LowRankRows none;
+    cca::LowRankRows none;  // no rows, over the SFI's pixels
+    none.basis.resize(0, static_cast<Eigen::Index>(x_ref.size()));
     none.targets.resize(0, outputs);
     return none;
   }

@@ -25,10 +25,9 @@ std::vector<int> obliquely_seen_pixels(const FaceGeometry& geometry, const State
 // Zero columns of every training row, brightness rows included: the fit
 // gives those pixels zero rows of G, so that tracking ignores them.
 void leave_out_pixels(StageTrainingSet& set, std::span<const int> pixels) {
-  const bool brightness_rows = set.brightness.basis.rows() > 0;  // none: a 0 × 0 basis
   for (int i : pixels) {
     set.inputs.col(i).setZero();
-    if (brightness_rows) set.brightness.basis.col(i).setZero();
+    set.brightness.basis.col(i).setZero();
   }
 }
 
