@@ -9,9 +9,13 @@ namespace face {
 
 struct AnimationRange { float lo, hi; };
 
-// Valid absolute values per tracked unit, state order (kPoseSize + k).
+// Valid absolute values per tracked unit, state order (kPoseSize + k). The
+// upper lip goes down to −0.6: a start's units are off by 0.1–0.3, and a
+// talking mouth's upper lip sits below its start most of the time (on the
+// talking face, a limit of −0.2 was met and the lip then ran to 0.8: see
+// docs/TALKING-FACE.md, "The upper lip raiser sits at its limits").
 inline constexpr AnimationRange kAnimationRange[kAnimationSize] = {
-    {-0.2f, 0.8f},    // upper_lip_raiser
+    {-0.6f, 0.8f},    // upper_lip_raiser
     {-0.2f, 1.0f},    // jaw_drop
     {-0.6f, 0.8f},    // mouth_stretch
     {-0.6f, 0.8f},    // lip_corner_depressor

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace face {
@@ -98,6 +100,30 @@ TEST(Tracker, MovesTheEyelidsTowardsTheTruthInEveryVariant) {
       EXPECT_LT(std::abs(t.state[unit] - value), 0.6f * value) << "unit " << unit << " variant " << variant;
     }
   }
+}
+
+// Talking lowers the upper lip below where it sat at the start (on the
+// talking face dlib puts it lower than on frame 0 in 70% of the frames), and a
+// start's animation units are themselves off by 0.1-0.3. The tracker must
+// read such a lip, not hold it at a limit near the start's value.
+TEST(Tracker, ReadsAnUpperLipLoweredBelowItsStart) {
+  const Scene scene;
+  State start = start_state();
+  start[kJawDrop] = 0.3f;  // the lips apart, so that a lower upper lip does not cross the lower one
+  State lowered = start;
+  lowered[kUpperLipRaiser] = -0.45f;
+  Tracker tracker(scene.geometry(), scene.camera(), start, scene.grey_at(start), {});
+  TrackedFrame t;
+  for (int f = 1; f <= 10; ++f) {
+    State b = start;
+    b[kUpperLipRaiser] = lowered[kUpperLipRaiser] * std::min(1.0f, static_cast<float>(f) / 5.0f);
+    t = tracker.track(scene.grey_at(b));
+  }
+  std::printf("upper lip raiser read %.3f (truth %.2f), jaw drop %.3f (truth %.2f)\n", t.state[kUpperLipRaiser],
+              lowered[kUpperLipRaiser], t.state[kJawDrop], lowered[kJawDrop]);
+  EXPECT_TRUE(t.success);
+  EXPECT_NEAR(t.state[kUpperLipRaiser], lowered[kUpperLipRaiser], 0.1f);
+  EXPECT_LT(scene.vertex_error(t.state, lowered), 0.01);
 }
 
 TEST(Tracker, FollowsASixtyFrameSequence) {
