@@ -90,7 +90,8 @@ RegionBaseline unseen_regions() {
 }
 
 RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
-                             const RegionBaseline& baseline, TrackedFrame& frame, const RegionVisibility& seen) {
+                             const RegionBaseline& baseline, TrackedFrame& frame, const RegionVisibility& seen,
+                             const RegionVisibility& now) {
   RegionBaseline correlations = unseen_regions();
   frame.judged_regions = frame.mismatched_regions = 0;
   frame.worst_region_correlation = frame.worst_update_correlation = 1;
@@ -103,6 +104,7 @@ RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions
     if (std::isnan(r.pooled)) continue;
     frame.worst_update_correlation = std::min(frame.worst_update_correlation, r.pooled);
     if (seen[k] < options.min_training_visibility) continue;  // its reference is a grazing view
+    if (now[k] < options.min_current_visibility) continue;    // so is this frame's view of it
     // The sudden-fall test watches the region as one, whose correlation
     // noise moves least; light moves it slowly (NaN baselines compare false).
     correlations[k] = r.whole;

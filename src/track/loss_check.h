@@ -52,12 +52,14 @@ RegionBaseline unseen_regions();
 // pooled_region_correlation is below options.min_correlation, or when its
 // correlation as one (region_correlation of region_sums) is more than
 // options.max_drop below its `baseline`. Regions the training saw less
-// squarely than options.min_training_visibility (`seen`) are not judged.
-// Returns the correlation as one for each region (NaN where not judged),
-// what the baseline follows.
+// squarely than options.min_training_visibility (`seen`), or the frame's
+// state less squarely than options.min_current_visibility (`now`), are not
+// judged. Returns the correlation as one for each region (NaN where not
+// judged), what the baseline follows.
 RegionBaseline match_regions(const ResidualStats& stats, const RegionLossOptions& options,
                              const RegionBaseline& baseline, TrackedFrame& frame,
-                             const RegionVisibility& seen = fully_seen_regions());
+                             const RegionVisibility& seen = fully_seen_regions(),
+                             const RegionVisibility& now = fully_seen_regions());
 
 // baseline ← baseline + options.baseline_rate·(correlations − baseline) where
 // both are known, the correlation where only it is: after a trusted frame.

@@ -285,8 +285,11 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     t.valid_fraction = m.valid_fraction;
     t.normalized_residual = m.normalized_residual;
     // A relocated frame is not compared with the baseline: the face may have changed.
-    const RegionBaseline correlations =
-        match_regions(results[i].stats, options_.regions, relocated_[i] ? unseen_regions() : st.regions, t, st.seen);
+    const RegionBaseline& baseline = relocated_[i] ? unseen_regions() : st.regions;
+    RegionBaseline correlations = match_regions(results[i].stats, options_.regions, baseline, t, st.seen);
+    if (t.mismatched_regions > 0 && options_.regions.min_current_visibility > 0)
+      correlations = match_regions(results[i].stats, options_.regions, baseline, t, st.seen,
+                                   (*pose_visibility_)(st.geometry, t.state));
     judge(s, t, relocated_[i]);
     t.relocated = relocated_[i] || redetected_[i];
     const bool in_place = t.success && !relocated_[i];

@@ -35,6 +35,8 @@ void TrackerOptions::Check() const {
   if (!(regions.max_drop > 0.0f)) fail("regions.max_drop must be positive");
   if (!(regions.min_training_visibility >= 0.0f && regions.min_training_visibility <= 1.0f))
     fail("regions.min_training_visibility must be in [0, 1]");
+  if (!(regions.min_current_visibility >= 0.0f && regions.min_current_visibility <= 1.0f))
+    fail("regions.min_current_visibility must be in [0, 1]");
   if (!(min_training_facing >= 0.0f && min_training_facing < 0.9f)) fail("min_training_facing must be in [0, 0.9)");
   if (!(regions.reanchor_visibility >= 0.0f && regions.reanchor_visibility <= 1.0f))
     fail("regions.reanchor_visibility must be in [0, 1]");

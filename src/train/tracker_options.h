@@ -62,6 +62,13 @@ struct RegionLossOptions {
   // judged, 196–267 of 600 frames were marked lost (docs/TRACKING.md,
   // "A start at a turned head"). 0: judge every region.
   float min_training_visibility = 0.45f;
+  // The same for the view of the frame being judged: a region the tracked
+  // state sees less squarely than this holds a smeared view of what x_ref saw
+  // squarely. Judged, they marked 46 frames of the procedural ±35° sequences
+  // lost at 26–35° of yaw while the track was within 0.5–3.7% (2 now;
+  // docs/TRACKING.md, "Regions seen obliquely now"). Checked only on a frame
+  // whose regions mismatch (the visibility costs 1.7 µs). 0: judge them.
+  float min_current_visibility = 0.45f;
   // A model that saw some region less squarely than min_training_visibility
   // is trained again on the first frame tracked in place, with 95% of SFI_1
   // in the frame, that sees every region at least this squarely: a turned

@@ -139,6 +139,9 @@ TEST(LossCheck, TheOccluderRulesOptionsAreChecked) {
   TrackerOptions seen;
   seen.regions.min_training_visibility = 1.5f;
   EXPECT_NE(message(seen).find("min_training_visibility"), std::string::npos) << message(seen);
+  TrackerOptions now;
+  now.regions.min_current_visibility = -0.1f;
+  EXPECT_NE(message(now).find("min_current_visibility"), std::string::npos) << message(now);
 }
 
 TEST(LossCheck, RegionsAreJudgedOneByOne) {
@@ -176,6 +179,18 @@ TEST(LossCheck, RegionsAreJudgedOneByOne) {
   every.min_training_visibility = 0.0f;
   match_regions(stats, every, unseen_regions(), frame, seen);
   EXPECT_EQ(frame.judged_regions, kSfiRegions - 1);
+  EXPECT_EQ(frame.mismatched_regions, 1);
+  // Region 3 seen squarely in training but obliquely in this frame
+  // (min_current_visibility): not judged either; judged again with 0.
+  RegionVisibility now = fully_seen_regions();
+  now[3] = 0.3f;
+  match_regions(stats, RegionLossOptions{}, unseen_regions(), frame, fully_seen_regions(), now);
+  EXPECT_EQ(frame.judged_regions, kSfiRegions - 2);
+  EXPECT_EQ(frame.mismatched_regions, 0);
+  EXPECT_EQ(frame.worst_update_correlation, 0.0f);
+  RegionLossOptions judge_now;
+  judge_now.min_current_visibility = 0.0f;
+  match_regions(stats, judge_now, unseen_regions(), frame, fully_seen_regions(), now);
   EXPECT_EQ(frame.mismatched_regions, 1);
 }
 
@@ -356,6 +371,50 @@ TEST(LossRecovery, AStartAtATurnedHeadIsRetrainedOnceTheHeadComesRound) {
   // is reached within about 10° of frontal).
   ASSERT_EQ(defaults.retrained.size(), 1u);
   EXPECT_LT(std::abs(seq.state(defaults.retrained[0])[kRy]), 10.0f);
+}
+
+// A frontal start whose head turns far (to 30-35° of yaw): the regions on
+// the side turned away are then seen obliquely, and their smeared view of
+// what x_ref saw squarely correlates poorly. Judged, they mark frames lost
+// whose track is right; by default (min_current_visibility) a frame whose
+// regions mismatch is judged again without them.
+TEST(LossRecovery, AHeadTurnedFarFromAFrontalStartIsNotMarkedLost) {
+  synth::SynthOptions o = sequence_options(5, 150);
+  o.trajectory.max_yaw_deg = 35.0f;  // reaches 30° near frame 120
+  o.degradation.noise_sigma = 0.0f;  // with noise the regions' fall from their own level marks some frames too
+  synth::SyntheticSequence seq(testing::candide(), o);
+  const synth::Scene& scene = seq.scene();
+  ASSERT_LT(std::abs(seq.state(0)[kRy]), 1.0f);
+  std::vector<cv::Mat> greys;
+  for (int f = 0; f < seq.frame_count(); ++f) greys.push_back(to_grey(seq.frame(f).bgr));
+  struct Run {
+    int lost = 0;
+    double mean_error = 0;
+  };
+  auto run = [&](const TrackerOptions& options) {
+    MultiTracker tracker(options, std::make_unique<CpuBackend>(layouts()), layouts());
+    tracker.add_stream(scene.geometry(), scene.camera(), seq.state(0), greys[0]);
+    Run r;
+    for (int f = 1; f < seq.frame_count(); ++f) {
+      const TrackedFrame t = tracker.track(std::span<const cv::Mat>(&greys[static_cast<std::size_t>(f)], 1))[0];
+      const double error = testing::vertex_error(scene.geometry(), scene.camera(), t.state, seq.state(f));
+      print_frame("turned far", f, t, error);
+      r.lost += !t.success;
+      r.mean_error += error / (seq.frame_count() - 1);
+    }
+    return r;
+  };
+  TrackerOptions judge_now;
+  judge_now.regions.min_current_visibility = 0.0f;
+  const Run judged = run(judge_now), defaults = run(TrackerOptions{});
+  if (std::getenv("CCA_TEST_VERBOSE"))
+    std::printf("lost %d / %d of %d frames, mean error %.4f / %.4f\n", judged.lost, defaults.lost,
+                seq.frame_count() - 1, judged.mean_error, defaults.mean_error);
+  // Measured: 19 and 0 frames lost, 0.58% and 0.57% of the face width.
+  EXPECT_GE(judged.lost, 10) << "every region judged, the turn is marked lost (else this test shows nothing)";
+  EXPECT_LE(defaults.lost, 2);
+  EXPECT_LT(defaults.mean_error, 0.01);
+  EXPECT_LT(defaults.mean_error, 1.1 * judged.mean_error);
 }
 
 // A frontal start sees every region squarely: nothing is retrained, and the

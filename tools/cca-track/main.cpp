@@ -246,6 +246,10 @@ int main(int argc, char** argv) {
                  "loss test: leave out the regions of SFI_1 that training saw less squarely than this (mean |cos| of "
                  "the viewing angle; 0: judge them all)")
       ->capture_default_str();
+  app.add_option("--region-current-visibility", args.tracker.regions.min_current_visibility,
+                 "loss test: on a frame whose regions mismatch, leave out those the tracked state sees less squarely "
+                 "than this (0: judge them all)")
+      ->capture_default_str();
   app.add_option("--min-training-facing", args.tracker.min_training_facing,
                  "training: leave out the pixels whose surface faced the camera at the start less squarely than this "
                  "(|cos| of the viewing angle; 0: train on every pixel)")
