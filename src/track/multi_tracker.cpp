@@ -287,6 +287,9 @@ std::vector<TrackedFrame> MultiTracker::collect() {
     // A relocated frame is not compared with the baseline: the face may have changed.
     const RegionBaseline& baseline = relocated_[i] ? unseen_regions() : st.regions;
     RegionBaseline correlations = match_regions(results[i].stats, options_.regions, baseline, t, st.seen);
+    // A region this frame's state sees at a grazing angle holds a smeared
+    // view of what x_ref saw squarely: a mismatching frame is judged again
+    // without such regions, their visibility worked out only then.
     if (t.mismatched_regions > 0 && options_.regions.min_current_visibility > 0)
       correlations = match_regions(results[i].stats, options_.regions, baseline, t, st.seen,
                                    (*pose_visibility_)(st.geometry, t.state));
