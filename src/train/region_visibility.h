@@ -27,8 +27,9 @@ std::vector<float> pixel_facing(const FaceGeometry& geometry, const State& b, co
 // without pixels.
 RegionVisibility region_visibility(const FaceGeometry& geometry, const State& b, const SfiLayout& layout);
 
-// region_visibility() with the pixels' bookkeeping done once, for a check
-// on every frame (MultiTracker's re-anchoring): ~1 µs a call instead of ~30.
+// region_visibility() with the pixels' bookkeeping done once, for checks
+// while tracking (MultiTracker's re-anchoring, and the loss test's second
+// look at a mismatching frame): ~1 µs a call instead of ~30.
 class RegionVisibilityMeter {
  public:
   explicit RegionVisibilityMeter(const SfiLayout& layout);  // `layout` must outlive the meter
