@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Tracks cca-synth sequences and writes tables (and, with matplotlib, a plot) in docs/.
 
-Usage: scripts/eval_synthetic.py [--suite variants|light|auto|focal] [--build build]
+Usage: scripts/eval_synthetic.py [--suite variants|light|auto|focal] [--build build] [--synth-build build]
        [--seeds 1 2 3] [--frames 300] [--out out/eval] [--docs docs]
        [--photo PHOTO.png --photo-init INIT.json|auto] [--size 640x480 --face-px 160]
 
@@ -159,8 +159,8 @@ def average(ms):
 
 class Runner:
     def __init__(self, a):
-        tools = os.path.join(a.build, "tools")
-        self.synth, self.track = (os.path.join(tools, t, t) for t in ("cca-synth", "cca-track"))
+        tool = lambda build, t: os.path.join(build, "tools", t, t)
+        self.synth, self.track = tool(a.synth_build or a.build, "cca-synth"), tool(a.build, "cca-track")
         self.a = a
         self.texture = []
         if a.photo:
@@ -225,9 +225,11 @@ def suite_auto(r, a):
     rows = []
     starts = [("exact init.json", None, []), ("auto, frame 0", "auto", ["--init-frames", "1"]),
               ("auto, 25 frames", "auto", ["--init-frames", "25", "--init-pitch-sigma", "0"]),
-              ("auto, 25 frames, pitch prior 4°", "auto", ["--init-frames", "25", "--init-pitch-sigma", "4"])]
+              ("auto, 25 frames, pitch prior 4°", "auto", ["--init-frames", "25", "--init-pitch-sigma", "4"]),
+              # No flags: whatever --init auto does in the build tracked (an older one lacks --init-frames).
+              ("auto, the build's default", "auto", [])]
     if not a.starts:
-        starts = starts[:3]  # the pitch prior only when asked for (--starts)
+        starts = starts[:3]  # the pitch prior and the build's default only when asked for (--starts)
     if a.starts:
         starts = [s for s in starts if s[0] in a.starts]
     for seq_name, seq_flags in (("small motion", SMALL), ("±35° yaw", YAW35)):
@@ -371,7 +373,9 @@ def suite_variants(r, a):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--suite", default="variants", choices=["variants", "light", "auto", "focal", "conditioning"])
-    ap.add_argument("--build", default="build")
+    ap.add_argument("--build", default="build", help="build folder whose cca-track is judged")
+    ap.add_argument("--synth-build", help="build folder whose cca-synth renders the sequences (default: --build); "
+                    "to judge an older build on today's sequences")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     ap.add_argument("--frames", type=int, default=300)
     ap.add_argument("--out", default="out/eval")
