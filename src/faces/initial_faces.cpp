@@ -20,9 +20,21 @@ InitialFace InitialFaces::resolve(const std::string& init, std::span<const cv::M
                                   const std::string& video_name) {
   if (first_frames.empty()) throw std::invalid_argument("InitialFaces::resolve needs frame 0");
   if (init != "auto") return resolve_init(read_init_json(init), model_, first_frames[0].size());
+  std::optional<InitialFace> found = find_auto(first_frames, video_name);
+  if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + why_not() + ")");
+  return *found;
+}
+
+const std::string& InitialFaces::why_not() const {
+  static const std::string nothing_tried = "no detection tried";
+  return auto_ ? auto_->why_not() : nothing_tried;
+}
+
+std::optional<InitialFace> InitialFaces::find_auto(std::span<const cv::Mat> first_frames, const std::string& video_name) {
+  if (first_frames.empty()) throw std::invalid_argument("InitialFaces::find_auto needs frame 0");
   const auto frames = first_frames.first(std::min<std::size_t>(first_frames.size(), static_cast<std::size_t>(auto_frames_)));
   const auto found = detector().initialize_sequence(frames, auto_fit_);
-  if (!found) throw std::runtime_error("--init auto: no face in frame 0 of '" + video_name + "' (" + auto_->why_not() + ")");
+  if (!found) return std::nullopt;
   std::ostringstream line;
   line << "face found in frame 0 of " << video_name << " by " << found->detector << " in "
        << static_cast<int>(found->detect_ms + 0.5) << " ms, ";

@@ -47,7 +47,17 @@ SourceFaces::SourceFaces(InitialFaces& initial, const RosterOptions& roster, std
 void SourceFaces::find_start(std::span<const cv::Mat> first) {
   if (first.empty()) throw std::invalid_argument("SourceFaces::find_start needs frame 0");
   if (!several()) {
-    start_faces_ = {initial_.resolve("auto", first, name_)};
+    // A face that is not there yet (a title, a fade-in, a camera started
+    // before its user sat down) is looked for every detect_every frames.
+    std::optional<InitialFace> found = initial_.find_auto(first, name_);
+    start_faces_.clear();
+    if (found) {
+      start_faces_.push_back(std::move(*found));
+    } else {
+      searched_frame_ = 0;  // just searched
+      initial_.log("no face in frame 0 of " + name_ + " (" + initial_.why_not() + "); looking for one every " +
+                   std::to_string(roster_options_.detect_every) + " frames");
+    }
     return;
   }
   AutoInitializer& detector = initial_.detector();
@@ -81,7 +91,7 @@ std::vector<FaceRow> SourceFaces::start(MultiTracker& tracker, const TimedFrame&
   frame_ = frame0;
   for (const InitialFace& face : start_faces_) add_face(face, frame_->grey);
   start_faces_.clear();
-  if (several()) search(frame_->grey);
+  if (searching()) search(frame_->grey);
   return finish_frame({});
 }
 
@@ -131,7 +141,7 @@ std::vector<StreamFrame> SourceFaces::streams_to_track(const TimedFrame& frame, 
   waits = false;
   listed_.clear();
   frame_ = frame;
-  if (several()) search(frame_->grey);
+  if (searching()) search(frame_->grey);
   std::vector<StreamFrame> out;
   for (const Face& f : faces_) {
     if (f.ended || f.first_frame == frame_->index) continue;

@@ -52,8 +52,10 @@ class SourceFaces {
   // The start, before any tracker: the faces in `first[0]` found by the
   // detector (--init auto), each with its shape fitted to the landmarks of
   // all of `first` (the source's first frames, as many as
-  // InitialFaces::auto_frames()). Throws std::runtime_error with one line
-  // when there is no face.
+  // InitialFaces::auto_frames()). With no face in first[0] the source starts
+  // with none and looks for faces every roster.detect_every frames (with
+  // max_faces 1 until it has found one); a face found later has its
+  // shape fitted on that frame alone.
   void find_start(std::span<const cv::Mat> first);
   // Or faces given (`from`: an INIT.json, resolved on frame 0); throws when
   // they are more than max_faces.
@@ -95,6 +97,8 @@ class SourceFaces {
   };
 
   bool several() const { return roster_options_.max_faces > 1; }
+  // New faces are looked for with several, and with one until it is found.
+  bool searching() const { return several() || faces_.empty(); }
   void add_face(const InitialFace& init, const cv::Mat& grey);
   // New faces, and ended ones coming back, on the current frame.
   void search(const cv::Mat& grey);

@@ -109,6 +109,33 @@ TEST_F(VideoFaces, AutoStartFitsTheFirstFramesAsCcaTrackDoes) {
   EXPECT_NE(frame0_expected, expected);
 }
 
+// One face that comes into view after frame 0: looked for every detect_every
+// frames, and the same rows as cca-track's from where it is found.
+TEST_F(VideoFaces, AFaceThatComesLaterGivesCcaTracksFile) {
+  const std::string face = one_face();
+  const std::string video = path("late.avi");
+  {
+    cv::VideoCapture in(face);
+    ASSERT_TRUE(in.isOpened());
+    cv::Mat bgr;
+    ASSERT_TRUE(in.read(bgr));
+    cv::VideoWriter out(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25.0, bgr.size());
+    ASSERT_TRUE(out.isOpened());
+    for (int f = 0; f < 5; ++f) out.write(cv::Mat(bgr.size(), CV_8UC3, cv::Scalar(90, 110, 120)));
+    do out.write(bgr);
+    while (in.read(bgr));
+  }
+  const std::string expected = cca_track(video, "--init auto --detect-every 3", "late");
+  ct::VideoOptions options;
+  options.detect_every = 3;
+  const ct::VideoTrack track = ct::track_video(video, ct::Start::automatic(), model(), cpu(), options);
+  EXPECT_EQ(track.face_count, 1);
+  ASSERT_FALSE(track.frames.empty());
+  EXPECT_EQ(track.frames.front().frame, 6);  // searched at 0 and 3 (blank), found at 6
+  EXPECT_EQ(track.frames.size(), 17u - 6u);
+  EXPECT_EQ(ct::track_csv(track), expected);
+}
+
 TEST_F(VideoFaces, SourcesFedApartGetTheirOwnRowsAsTrackVideo) {
   // Two sources of one SourceTracker: a video of two faces fed every round,
   // a video of one face only every other round (a subset batch without it),

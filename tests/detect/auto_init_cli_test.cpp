@@ -1,6 +1,7 @@
 // cca-track --init auto as a user runs it: on a cca-synth sequence the
-// detected face's frame-0 mesh lies near the truth; a video with no face fails
-// with one line on standard error, a non-zero exit and no output file.
+// detected face's frame-0 mesh lies near the truth; a face that comes into
+// view later is found when it comes; a video with no face fails with an
+// error line, a non-zero exit and no output file.
 #include "../src/test_data.h"
 #include "tool_runner.h"
 #include "detect/detector_choice.h"
@@ -57,6 +58,14 @@ TEST_F(AutoInitCli, TheHaarDetectorCanBeChosen) {
   EXPECT_LT(error.max, 0.25) << r.err;
 }
 
+// The last line of a tool's standard error.
+std::string last_line(const std::string& err) {
+  const std::size_t end = err.find_last_not_of('\n');
+  if (end == std::string::npos) return "";
+  const std::size_t start = err.rfind('\n', end);
+  return err.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
 TEST_F(AutoInitCli, AVideoWithoutAFaceFailsCleanly) {
   {
     AtomicVideoWriter blank(path("blank.avi"), 25.0, cv::Size(360, 288), VideoCodec::kMjpeg);
@@ -66,11 +75,46 @@ TEST_F(AutoInitCli, AVideoWithoutAFaceFailsCleanly) {
   const int before = file_count();
   for (const std::string detector : {"auto", "haar"}) {
     const ToolRun r = track("'" + path("blank.avi") + "' --init auto --detector " + detector + " --out '" +
-                            path("t.csv") + "'");
+                            path("t.csv") + "' --overlay '" + path("t.mp4") + "'");
     EXPECT_NE(r.status, 0) << detector;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("no face in frame 0"), std::string::npos) << r.err;
+    EXPECT_NE(last_line(r.err).find("error: --init auto: no face found in '" + path("blank.avi") + "'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(last_line(r.err).find("of its 3 frames searched"), std::string::npos) << r.err;
     EXPECT_EQ(file_count(), before) << detector << " left a file behind";
+  }
+}
+
+// A face that is not in frame 0 (a title, a camera started before its user
+// sat down) is looked for every --detect-every frames and tracked from the
+// frame where it is found: no row before it, one for every frame after it.
+TEST_F(AutoInitCli, AFaceThatComesLaterIsTrackedFromWhereItIsFound) {
+  constexpr int kBlank = 7, kFace = 10, kEvery = 4;
+  make_sequence(kFace);
+  {
+    VideoReader face(path("seq/video.mp4"));
+    AtomicVideoWriter late(path("late.avi"), 25.0, face.size(), VideoCodec::kMjpeg);
+    for (int f = 0; f < kBlank; ++f) late.write(cv::Mat(face.size(), CV_8UC3, cv::Scalar(90, 110, 120)));
+    for (cv::Mat bgr; face.read(bgr);) late.write(bgr);
+    late.commit();
+  }
+  const ToolRun r = track("'" + path("late.avi") + "' --init auto --detect-every " + std::to_string(kEvery) +
+                          " --out '" + path("late.csv") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("no face in frame 0 of " + path("late.avi")), std::string::npos) << r.err;
+  const auto rows = read_track_csv(path("late.csv"));
+  const auto truth = read_track_csv(path("seq/truth.csv"));
+  // Searched at frames 0, 4 and 8: the face (from frame 7 on) is found at 8.
+  constexpr int kFound = 8;
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(kBlank + kFace - kFound)) << r.err;
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(rows[k].frame, kFound + static_cast<int>(k));
+  // As close to the truth as a start found in frame 0 (the bounds of FindsTheSyntheticFaceAndTracksIt).
+  for (const std::size_t k : {std::size_t{0}, rows.size() - 1}) {
+    const auto error = testing::mesh_error(rows[k].vertices_in_image,
+                                           truth.at(static_cast<std::size_t>(rows[k].frame - kBlank)).vertices_in_image);
+    EXPECT_LT(error.rms, 0.09) << "frame " << rows[k].frame;
+    EXPECT_LT(error.max, 0.25) << "frame " << rows[k].frame;
   }
 }
 

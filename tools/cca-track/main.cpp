@@ -170,7 +170,8 @@ int main(int argc, char** argv) {
                  "faces tracked per input: every face the detector finds becomes a stream with its own face_id")
       ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--detect-every", args.roster.detect_every,
-                 "with --max-faces > 1: frames between searches for new faces (and faces that come back)")
+                 "frames between searches for new faces (and faces that come back) with --max-faces > 1, and "
+                 "for the face with one when --init auto finds none in frame 0")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--forget-after", args.roster.forget_after,
                  "with --max-faces > 1: lost frames before a face is ended (its rows stop; its id is kept if it "

@@ -166,6 +166,12 @@ bool VideoJob::close(const std::string& tool) {
               << "; nothing written for it\n";
     return false;
   }
+  if (faces_.face_count() == 0 && settings_.roster.max_faces == 1 && status_ != Status::kFailed) {
+    // One face asked for and none ever found: an error, as a start given for a face that is not there would be.
+    std::cerr << tool << ": error: --init auto: no face found in '" << spec_ << "' (frame 0 and every "
+              << settings_.roster.detect_every << "th of its " << frames_ << " frames searched); nothing written for it\n";
+    return false;
+  }
   if (overlay_) overlay_->commit();
   const std::string where = csv_ ? " in " + settings_.csv_path : "";
   if (csv_) csv_->commit();
