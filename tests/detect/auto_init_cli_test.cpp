@@ -81,7 +81,7 @@ TEST_F(AutoInitCli, AVideoWithoutAFaceFailsCleanly) {
     EXPECT_NE(last_line(r.err).find("error: --init auto: no face found in '" + path("blank.avi") + "'"),
               std::string::npos)
         << r.err;
-    EXPECT_NE(last_line(r.err).find("of its 3 frames searched"), std::string::npos) << r.err;
+    EXPECT_NE(last_line(r.err).find("(searched at frame 0 and every 10 frames of its 3)"), std::string::npos) << r.err;
     EXPECT_EQ(file_count(), before) << detector << " left a file behind";
   }
 }

@@ -168,8 +168,8 @@ bool VideoJob::close(const std::string& tool) {
   }
   if (faces_.face_count() == 0 && settings_.roster.max_faces == 1 && status_ != Status::kFailed) {
     // One face asked for and none ever found: an error, as a start given for a face that is not there would be.
-    std::cerr << tool << ": error: --init auto: no face found in '" << spec_ << "' (frame 0 and every "
-              << settings_.roster.detect_every << "th of its " << frames_ << " frames searched); nothing written for it\n";
+    std::cerr << tool << ": error: --init auto: no face found in '" << spec_ << "' (searched at frame 0 and every "
+              << settings_.roster.detect_every << " frames of its " << frames_ << "); nothing written for it\n";
     return false;
   }
   if (overlay_) overlay_->commit();
