@@ -247,7 +247,8 @@ static void gst_cca_track_class_init(GstCcaTrackClass* klass) {
   object->get_property = get_property;
   object->finalize = finalize;
   install_string(object, kPropInit, "init", "auto",
-                 "the start: auto (detect the faces in the first frame, up to max-faces, each fitted on that frame) or "
+                 "the start: auto (detect the faces in the first frame, up to max-faces, each fitted on that frame; where it "
+                 "has none, every detect-every frames until one has) or "
                  "an INIT.json path (docs/CONTRACT.md; {\"faces\": [...]} for several)");
   install_string(object, kPropModel, "model", "", "candide3.wfm (empty: $CCA_CANDIDE_MODEL, then the model locator)");
   install_string(object, kPropBackend, "backend", "auto", "cpu, vulkan or auto (a Vulkan GPU when there is one)");
@@ -260,7 +261,8 @@ static void gst_cca_track_class_init(GstCcaTrackClass* klass) {
               "faces tracked per stream, each with its own face id (the meta's id, the JSON lines' face_id)", 1, 64,
               faces.max_faces);
   install_int(object, kPropDetectEvery, "detect-every",
-              "with max-faces > 1: frames between searches for new faces (and faces that come back)", 1, G_MAXINT,
+              "frames between searches for new faces (and faces that come back) with max-faces > 1, and for the one "
+              "face while none is found", 1, G_MAXINT,
               faces.detect_every);
   install_int(object, kPropForgetAfter, "forget-after",
               "with max-faces > 1: lost frames before a face is ended (its id is kept if it comes back)", 1, G_MAXINT,

@@ -66,9 +66,10 @@ class CCA_TRACKER_API SourceTracker {
   // faces.max_faces), each shape fitted to its landmarks over all of
   // `first_frames` (at most faces.init_frames of them; pass frames 1.. to
   // track() afterwards as well); other starts use frame 0 alone (an INIT.json
-  // file may hold several faces). faces.max_frames is not used here. Throws
-  // Error when no face is found or the start cannot be resolved (before
-  // anything is added).
+  // file may hold several faces). faces.max_frames is not used here. With
+  // Start::automatic() and no face in frame 0 the source starts with none and
+  // track() looks for faces every faces.detect_every frames. Throws Error
+  // when the start cannot be resolved (before anything is added).
   SourceRows add_source(const Start& start, std::span<const cv::Mat> first_frames, const VideoOptions& faces = {});
   SourceRows add_source(const Start& start, const cv::Mat& first_frame, const VideoOptions& faces = {});
   SourceRows add_source(const Start& start, const GreyImage& first_frame, const VideoOptions& faces = {});

@@ -7,7 +7,9 @@
 // max_faces, each shape fitted over the first init_frames frames), the
 // tracker trained on them and run on every later frame; with max_faces > 1,
 // faces that come later are found every detect_every frames, and a face lost
-// for forget_after frames is ended (it keeps its id if it comes back).
+// for forget_after frames is ended (it keeps its id if it comes back). With
+// one face and no face in frame 0, it is looked for every detect_every
+// frames and its rows begin where it is found (face_count 0 if it never is).
 
 #include "cca_tracker/export.h"
 #include "cca_tracker/model.h"
@@ -25,7 +27,7 @@ namespace cca_tracker {
 struct CCA_TRACKER_API VideoOptions {
   int max_frames = 0;     // track at most this many frames (0: all)
   int max_faces = 1;      // faces tracked at once, each with its own face_id (1: the one face, never ended)
-  int detect_every = 10;  // max_faces > 1: frames between searches for new faces
+  int detect_every = 10;  // frames between searches for new faces (max_faces > 1, or while the one face is not found)
   int forget_after = 50;  // max_faces > 1: lost frames before a face is ended
   // Start::automatic(): one shape per face fitted to the landmarks of this
   // many first frames (1: frame 0 alone, as Tracker::add_stream does).
@@ -37,7 +39,8 @@ struct CCA_TRACKER_API VideoOptions {
 
 struct VideoTrack {
   // One per face and frame, in frame order and within a frame by face_id
-  // (TRACK.csv's rows); with one face, one per frame read, frame 0 first.
+  // (TRACK.csv's rows); with one face, one per frame read from the one where
+  // the face starts (frame 0, unless Start::automatic() found none there).
   // FrameResult::frame is the frame's index in the video.
   std::vector<FrameResult> frames;
   int frame_count = 0;              // frames read
