@@ -155,6 +155,7 @@ void LandmarkSequenceFitOptions::Check() const {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("landmark sequence fit: " + what); };
   if (!(landmark_sigma > 0.0f)) fail("landmark_sigma must be positive");
   if (!(shape_sigma > 0.0f)) fail("shape_sigma must be positive");
+  if (!(head_height_sigma_scale > 0.0f)) fail("head_height_sigma_scale must be positive");
   for (float s : animation_sigma)
     if (!(s > 0.0f)) fail("every animation_sigma must be positive");
   if (iterations < 1) fail("iterations must be at least 1");
@@ -169,7 +170,9 @@ LandmarkSequenceFit fit_landmark_sequence(std::span<const std::optional<std::vec
                                           const LandmarkSequenceFitOptions& options) {
   options.Check();
   if (landmarks68.empty() || !landmarks68[0]) throw std::invalid_argument("the landmark fit needs frame 0's landmarks");
-  const MatchedModel matched(model);
+  MatchedModel matched(model);
+  for (int j = 0; j < matched.shape_count; ++j)
+    if (model.shape_units[j].name.rfind("Head height", 0) == 0) matched.shape_scale[j] /= options.head_height_sigma_scale;
   std::vector<int> used;
   for (size_t k = 0; k < landmarks68.size(); ++k) {
     if (!landmarks68[k]) continue;

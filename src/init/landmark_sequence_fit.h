@@ -6,8 +6,9 @@
 //   landmarks: each point's error over the face's width, divided by
 //     landmark_sigma and weighted as init/landmark_map.h says;
 //   shape unit j: the rms displacement it gives the vertices it moves, over the
-//     face width, divided by shape_sigma — a prior on how far a person's face
-//     lies from Candide's mean face, in the same units as the landmark error,
+//     face width, divided by shape_sigma (head height: see its option) — a
+//     prior on how far a person's face lies from Candide's mean face, in the
+//     same units as the landmark error,
 //     weighed against the frames' mean error rather than their sum (the prior
 //     is scaled by √K): a detector's errors on one person repeat from frame to
 //     frame (a bias, not noise), so K frames do not know the shape K times
@@ -39,6 +40,12 @@ namespace face {
 struct LandmarkSequenceFitOptions {
   float landmark_sigma = 0.03f;  // a landmark's error, in face widths (dlib: ~0.02 jitter, biases up to ~0.07)
   float shape_sigma = 0.03f;     // a shape unit's rms vertex displacement across people, in face widths
+  // Candide's "Head height" unit moves the chin and the lower jaw line (and
+  // the forehead) against the inner face: it is where a detector's jaw line,
+  // loosely tied to Candide's contour, is absorbed. Held to shape_sigma like
+  // the other units, that mismatch goes into the pitch instead (docs/TRACKING.md,
+  // "The head height's prior"), so its spread is shape_sigma times this.
+  float head_height_sigma_scale = 30.0f;
   // Per tracked unit (state order): how far from neutral a face is at the start.
   std::array<float, kAnimationSize> animation_sigma{0.4f, 0.4f, 0.4f, 0.4f, 0.4f, 0.4f, 0.6f, 0.04f, 0.04f};
   float rotation_smoothness_deg = 0.5f;  // degrees per frame² (0: frames independent)

@@ -116,6 +116,36 @@ TEST(LandmarkSequenceFit, ManyFramesOfNoisyPointsGiveAShapeNearerTheTruthThanOne
   EXPECT_LT(start_one / 4, 0.02);
 }
 
+// Candide's head height unit moves the chin and the lower jaw line against
+// the inner face, where faces differ a lot and a detector's jaw line lies
+// loosely on Candide's contour. A face with a longer chin is fitted with the
+// head height it has; held as tightly as the other units, the fit tilts the
+// head instead (2-D points trade the chin's height against pitch).
+TEST(LandmarkSequenceFit, ALongerChinGoesIntoTheHeadHeightNotThePitch) {
+  KnownFace face(10);
+  face.shape[0] = 0.3f;  // head height: chin and lower jaw line 0.03-0.06 model units lower
+  ASSERT_EQ(testing::candide().shape_units[0].name.rfind("Head height", 0), 0u) << testing::candide().shape_units[0].name;
+  const auto points = face.landmarks(0.0f, 1);
+  const auto pitch_error = [&](const LandmarkSequenceFit& fit) { return std::abs(fit.face.state[kRx] - face.states[0][kRx]); };
+  const auto loose = fit_landmark_sequence(points, testing::candide(), face.camera, {360, 288});
+  LandmarkSequenceFitOptions tight;
+  tight.head_height_sigma_scale = 1.0f;
+  const auto held = fit_landmark_sequence(points, testing::candide(), face.camera, {360, 288}, tight);
+  std::printf("frame-0 pitch error %.2f deg, head height %.3f, start error %.4f; held as the others: %.2f deg, %.3f, %.4f\n",
+              pitch_error(loose), loose.face.shape_units[0], face.start_error(loose.face), pitch_error(held),
+              held.face.shape_units[0], face.start_error(held.face));
+  // Measured: head height 0.23, pitch 0.28° and start 0.25% of the face width
+  // off; held: 0.00, 0.86° and 0.87%.
+  EXPECT_GT(loose.face.shape_units[0], 0.2f);
+  EXPECT_LT(held.face.shape_units[0], 0.05f);
+  EXPECT_LT(pitch_error(loose), 0.5f);
+  EXPECT_GT(pitch_error(held), 2.0f * pitch_error(loose));
+  EXPECT_LT(face.start_error(loose.face), 0.5 * face.start_error(held.face));
+  LandmarkSequenceFitOptions bad;
+  bad.head_height_sigma_scale = 0.0f;
+  EXPECT_THROW(bad.Check(), std::invalid_argument);
+}
+
 TEST(LandmarkSequenceFit, APitchPriorPullsTheStartTowardsLevel) {
   KnownFace face(10);
   for (State& b : face.states) b[kRx] = 12.0f;

@@ -199,6 +199,10 @@ int main(int argc, char** argv) {
   app.add_option("--init-shape-sigma", args.init_fit.shape_sigma,
                  "--init auto: the spread of a shape unit's vertex displacement across people, in face widths")
       ->capture_default_str();
+  app.add_option("--init-head-height-sigma-scale", args.init_fit.head_height_sigma_scale,
+                 "--init auto: the head height shape unit's spread (chin and jaw line against the inner face), in "
+                 "--init-shape-sigma's")
+      ->capture_default_str();
   app.add_option("--init-pitch-sigma", args.init_fit.pitch_sigma_deg,
                  "--init auto: a prior on the start's pitch around level, in degrees (0: none)")
       ->capture_default_str();
