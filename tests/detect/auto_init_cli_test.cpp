@@ -58,14 +58,6 @@ TEST_F(AutoInitCli, TheHaarDetectorCanBeChosen) {
   EXPECT_LT(error.max, 0.25) << r.err;
 }
 
-// The last line of a tool's standard error.
-std::string last_line(const std::string& err) {
-  const std::size_t end = err.find_last_not_of('\n');
-  if (end == std::string::npos) return "";
-  const std::size_t start = err.rfind('\n', end);
-  return err.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
-}
-
 TEST_F(AutoInitCli, AVideoWithoutAFaceFailsCleanly) {
   {
     AtomicVideoWriter blank(path("blank.avi"), 25.0, cv::Size(360, 288), VideoCodec::kMjpeg);
@@ -78,10 +70,11 @@ TEST_F(AutoInitCli, AVideoWithoutAFaceFailsCleanly) {
                             path("t.csv") + "' --overlay '" + path("t.mp4") + "'");
     EXPECT_NE(r.status, 0) << detector;
     EXPECT_NE(r.err.find("no face in frame 0"), std::string::npos) << r.err;
-    EXPECT_NE(last_line(r.err).find("error: --init auto: no face found in '" + path("blank.avi") + "'"),
-              std::string::npos)
+    const std::vector<std::string> lines = testing::lines_of(r.err);
+    ASSERT_FALSE(lines.empty()) << detector;
+    EXPECT_NE(lines.back().find("error: --init auto: no face found in '" + path("blank.avi") + "'"), std::string::npos)
         << r.err;
-    EXPECT_NE(last_line(r.err).find("(searched at frame 0 and every 10 frames of its 3)"), std::string::npos) << r.err;
+    EXPECT_NE(lines.back().find("(searched at frame 0 and every 10 frames of its 3)"), std::string::npos) << r.err;
     EXPECT_EQ(file_count(), before) << detector << " left a file behind";
   }
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace face::testing {
 
@@ -23,6 +25,20 @@ struct ToolRun {
   int status = -1;  // exit status, -1 if killed
   std::string out, err;
 };
+
+// A tool's output as lines, as a terminal shows them: a progress line redrawn
+// with '\r' keeps only its last state.
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  for (char c : text) {
+    if (c == '\r') line.clear();
+    else if (c == '\n') lines.push_back(std::exchange(line, {}));
+    else line += c;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
 
 class ToolTest : public ::testing::Test {
  protected:

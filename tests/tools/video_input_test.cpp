@@ -37,21 +37,10 @@ class VideoInput : public testing::ToolTest {
     in.read(data.data(), static_cast<std::streamsize>(bytes));
     std::ofstream(to, std::ios::binary).write(data.data(), in.gcount());
   }
-  static std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::string line;
-    for (char c : text) {
-      if (c == '\r') line.clear();  // progress redraws
-      else if (c == '\n') lines.push_back(std::exchange(line, {}));
-      else line += c;
-    }
-    if (!line.empty()) lines.push_back(line);
-    return lines;
-  }
   // Exactly one error line, last, naming `what`.
   static void expect_one_error_line(const ToolRun& r, const std::string& what) {
     EXPECT_NE(r.status, 0) << r.err;
-    const std::vector<std::string> lines = lines_of(r.err);
+    const std::vector<std::string> lines = testing::lines_of(r.err);
     ASSERT_FALSE(lines.empty());
     EXPECT_EQ(r.err.find("error:"), r.err.rfind("error:")) << "one error line:\n" << r.err;
     EXPECT_EQ(lines.back().rfind("cca-track: error: ", 0), 0u) << r.err;
