@@ -9,7 +9,8 @@ usage() {
 usage: scripts/sanitize.sh [--build-only] [CTEST_ARGS...]
 
 Configures build-asan/ with g++ -fsanitize=address,undefined
--fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g, assertions on and
+-fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1 (line tables: the
+reports name file and line, the build is ~10% faster than with -g), assertions on and
 -Wno-maybe-uninitialized (GCC's false positives under ASan), builds every
 target and runs `ctest -j 2` there with LP_NUM_THREADS=1, one entry per
 test executable (<folder>/<executable>: `-R vk/` or `-L tracker_test` pick
@@ -49,9 +50,9 @@ start=$SECONDS
 # No Python module and no GStreamer element here: they would load the ASan
 # runtime into an uninstrumented interpreter or gst-launch-1.0 (python_test,
 # install_test and the gst tests run in the Release suite).
-# RelWithDebInfo with its flags replaced: -O1 -g and no -DNDEBUG.
+# RelWithDebInfo with its flags replaced: -O1 -g1 and no -DNDEBUG.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCCA_THIRD_PARTY_TEMPLATE_FLAGS="-fno-sanitize=all;-O2" -DCCA_TEST_PER_CASE=OFF \

@@ -74,12 +74,14 @@ void DecodeAhead::decode() {
     }
     std::unique_lock lock(mutex_);
     if (keep_up_) {
-      // The oldest frame still waiting gives way (a marker stays in its place).
+      // The oldest frame still waiting gives way (a marker stays in its place),
+      // but never frame 0: the start (INIT.json, the automatic one) is defined
+      // on it, and a tracker slow to begin must still find it.
       std::size_t waiting = 0;
       for (const DecodedFrame& f : queue_) waiting += !f.dropped;
       for (DecodedFrame& f : queue_) {
         if (waiting < depth_) break;
-        if (f.dropped) continue;
+        if (f.dropped || f.index == 0) continue;
         f.dropped = true;
         f.bgr.release();
         f.grey.release();

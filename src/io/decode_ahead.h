@@ -7,7 +7,8 @@
 // The queue is bounded. A file's decoder waits when it is full. A live
 // source cannot wait (the camera goes on): to keep up, the oldest waiting
 // frame is dropped instead, and stays in the queue as a marker so the caller
-// can report the frame it could not track in time. A caller that wants
+// can report the frame it could not track in time. Frame 0 is never dropped:
+// the start is defined on it. A caller that wants
 // every frame of a live source however late (a recording of a stream) says
 // so, and then the source waits like a file.
 

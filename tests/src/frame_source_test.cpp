@@ -148,7 +148,7 @@ TEST(DecodeAhead, GivesEveryFrameOfAFileInOrderAsGrey) {
   EXPECT_EQ(ahead.dropped(), 0);
 }
 
-TEST(DecodeAhead, ALiveSourceThatOutrunsItsConsumerDropsTheOldestFrames) {
+TEST(DecodeAhead, ALiveSourceThatOutrunsItsConsumerDropsTheOldestFramesButFrameZero) {
   auto source = std::make_unique<CountingSource>(10, true);
   const CountingSource& counting = *source;
   DecodeSignal signal;
@@ -162,8 +162,10 @@ TEST(DecodeAhead, ALiveSourceThatOutrunsItsConsumerDropsTheOldestFrames) {
     ASSERT_EQ(ahead.poll(frame), DecodeAhead::Poll::kReady) << i;
     EXPECT_EQ(frame.index, i);
     EXPECT_DOUBLE_EQ(frame.timestamp_s, 0.5 * i);
-    EXPECT_EQ(frame.dropped, i < 7) << i;
-    EXPECT_EQ(frame.grey.empty(), i < 7) << i;
+    // Frame 0 stays (the start is defined on it); 1 to 7 give way to the newest two.
+    const bool dropped = i >= 1 && i <= 7;
+    EXPECT_EQ(frame.dropped, dropped) << i;
+    EXPECT_EQ(frame.grey.empty(), dropped) << i;
     EXPECT_TRUE(frame.bgr.empty());
   }
   EXPECT_EQ(ahead.poll(frame), DecodeAhead::Poll::kEnded);
