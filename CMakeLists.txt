@@ -33,6 +33,11 @@ if(NOT PROJECT_IS_TOP_LEVEL AND CCA_BUILD_GSTREAMER STREQUAL "AUTO")
   set(CCA_BUILD_GSTREAMER OFF)  # a parent project asks for it
 endif()
 option(CCA_INSTALL "Install the library, headers, tools, Python module and package files" ${PROJECT_IS_TOP_LEVEL})
+# Extra compile options for the files that parse arguments and check results
+# but do no heavy work: test files and each tool's main.cpp. scripts/sanitize.sh
+# passes -O0, which builds them in less than half the time under the
+# sanitizers (their time goes into code generation for CLI11 and GoogleTest).
+set(CCA_FRONT_END_FLAGS "" CACHE STRING "Compile options for test files and tools' main.cpp (e.g. -O0)")
 
 include(GNUInstallDirs)
 

@@ -10,7 +10,9 @@ usage: scripts/sanitize.sh [--build-only] [CTEST_ARGS...]
 
 Configures build-asan/ with g++ -fsanitize=address,undefined
 -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1 (line tables: the
-reports name file and line, the build is ~10% faster than with -g), assertions on and
+reports name file and line, the build is ~10% faster than with -g), test
+files and tools' main.cpp at -O0 (CCA_FRONT_END_FLAGS: argument parsing and
+checks, half the build time, none of the run time), assertions on and
 -Wno-maybe-uninitialized (GCC's false positives under ASan), builds every
 target and runs `ctest -j 2` there with LP_NUM_THREADS=1, one entry per
 test executable (<folder>/<executable>: `-R vk/` or `-L tracker_test` pick
@@ -55,7 +57,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCCA_THIRD_PARTY_TEMPLATE_FLAGS="-fno-sanitize=all;-O2" -DCCA_TEST_PER_CASE=OFF \
+  -DCCA_THIRD_PARTY_TEMPLATE_FLAGS="-fno-sanitize=all;-O2" -DCCA_FRONT_END_FLAGS=-O0 -DCCA_TEST_PER_CASE=OFF \
   -DCCA_WERROR="${CCA_WERROR:-ON}" -DCCA_TEST_MODULES= -DCCA_BUILD_PYTHON=OFF -DCCA_BUILD_GSTREAMER=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "${CCA_ASAN_JOBS:-$(nproc)}"
 built=$SECONDS

@@ -15,9 +15,16 @@ include(GoogleTest)
 # OpenCV's hundred libraries, the leak check at exit), which per case was a
 # sixth of the suite's time.
 option(CCA_TEST_PER_CASE "One ctest entry per GoogleTest case (off: one per test executable)" ON)
+#
+# NUMERIC marks a test whose own code does heavy arithmetic (Eigen references,
+# header-inlined library maths): it keeps the build's optimization when
+# CCA_FRONT_END_FLAGS (-O0 under the sanitizers) would make it 4-10x slower.
 function(cca_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NUMERIC" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(NOT T_NUMERIC)
+    target_compile_options(${name} PRIVATE ${CCA_FRONT_END_FLAGS})
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} cca_test_main cca_test_support cca_warnings)
   target_compile_definitions(${name} PRIVATE CCA_SHARED_DATA_DIR="${CCA_SHARED_DATA_DIR}")
   get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)

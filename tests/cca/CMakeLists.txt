@@ -5,5 +5,5 @@
 add_library(cca_test_reference STATIC reference_decompositions.cpp)
 target_link_libraries(cca_test_reference PUBLIC Eigen3::Eigen PRIVATE cca_warnings)
 foreach(t spectrum correlation regression regularization options lanczos row_gram ridge)
-  cca_add_test(cca_${t}_test SOURCES ${t}_test.cpp LIBS cca cca_test_reference)
+  cca_add_test(cca_${t}_test NUMERIC SOURCES ${t}_test.cpp LIBS cca cca_test_reference)
 endforeach()

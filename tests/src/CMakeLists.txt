@@ -17,7 +17,7 @@ cca_add_test(whole_frame_test SOURCES whole_frame_test.cpp
              ${PROJECT_SOURCE_DIR}/tests/backend/synthetic_face.cpp LIBS facetrack)
 target_include_directories(whole_frame_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/backend)
 cca_add_test(training_set_test SOURCES training_set_test.cpp LIBS facetrack facesynth)
-cca_add_test(photometric_test SOURCES photometric_test.cpp LIBS facetrack facesynth)
+cca_add_test(photometric_test NUMERIC SOURCES photometric_test.cpp LIBS facetrack facesynth)
 cca_add_test(landmark_sequence_fit_test SOURCES landmark_sequence_fit_test.cpp LIBS facetrack)
 cca_add_test(frame_source_test SOURCES frame_source_test.cpp LIBS facetrack)
 cca_add_test(track_output_test SOURCES track_output_test.cpp LIBS facetrack nlohmann_json::nlohmann_json)

@@ -151,9 +151,10 @@ TEST_F(TrackSources, JsonLinesArriveWhileTheStreamPlays) {
   if (!ffmpeg_available()) GTEST_SKIP() << "no ffmpeg to serve the video";
   const int port = free_port();
   const ToolRun longer = run(CCA_SYNTH_EXE, "--model '" + testing::model_path() + "' --out '" + path("long") +
-                                                "' --frames 75 --seed 7");
+                                                "' --frames 150 --seed 7");
   ASSERT_EQ(longer.status, 0) << longer.err;
-  TcpServer server(path("long/video.mp4"), port, /*realtime=*/true);  // 75 frames at 25 fps: 3 s
+  // 150 frames at 25 fps: 6 s, time enough for a slow (sanitized) start.
+  TcpServer server(path("long/video.mp4"), port, /*realtime=*/true);
   ASSERT_TRUE(listening(port)) << "ffmpeg did not start serving";
   const std::string command = "'" + std::string(CCA_TRACK_EXE) + "' " +
                               track_arguments("tcp://127.0.0.1:" + std::to_string(port), "-", "long/init.json") +
@@ -167,7 +168,7 @@ TEST_F(TrackSources, JsonLinesArriveWhileTheStreamPlays) {
     if (lines.empty()) first_while_playing = server.running();
     lines.push_back(nlohmann::json::parse(buffer));
   }
-  ASSERT_EQ(lines.size(), 75u);
+  ASSERT_EQ(lines.size(), 150u);
   EXPECT_TRUE(first_while_playing) << "the first line came only after the stream had ended";
   for (std::size_t k = 0; k < lines.size(); ++k) {
     EXPECT_EQ(lines[k].at("frame"), static_cast<int>(k));
