@@ -461,7 +461,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("track_video", &track_video, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
         CCA_VIDEO_KEYWORDS,
         "Tracks a video file as cca-track does: init is 'auto' (detect the faces in frame 0, each shape fitted over "
-        "the first init_frames frames; with none there, every detect_every frames until one is found), an INIT.json path, or its content as a dict; backend cpu, vulkan or auto; "
+        "the first init_frames frames; with none there, every detect_every frames until one is found), an INIT.json "
+        "path, or its content as a dict; backend cpu, vulkan or auto; "
         "model a path, a Model, or None (the locator); max_faces, detect_every, forget_after as cca-track's options. "
         "Returns a Track with one row per face and frame (face_id says which).");
   m.def("track_video_csv", &track_video_csv, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),

@@ -180,7 +180,8 @@ int main(int argc, char** argv) {
   app.add_flag_function(
       "--keep-up,!--no-keep-up", [&](std::int64_t count) { args.keep_up = count > 0; },
       "live sources: drop the frames the tracker cannot keep up with (and report them untracked; never frame 0, "
-      "where the start is) rather than fall behind; --no-keep-up tracks every frame however late (default: keep up with cameras and streams)");
+      "where the start is) rather than fall behind; --no-keep-up tracks every frame however late (default: keep "
+      "up with cameras and streams)");
   app.add_option("--images-fps", args.images_fps, "frame rate given to image folders and patterns (timestamps)")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--init", args.inits, "INIT.json for frame 0 (pose, camera, shape/animation units, or 2-D points), "
