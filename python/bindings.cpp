@@ -231,6 +231,7 @@ struct VideoArguments {
   bool relocate = true;
   int variant = 3, iterations = 5;
   float alpha = 0.99f, first_step = cca_tracker::Options{}.first_step, step = cca_tracker::Options{}.step;
+  float eyes_step = cca_tracker::Options{}.eyes_step;
   float refine_scale = cca_tracker::Options{}.refine_scale;
   int refine_from = cca_tracker::Options{}.refine_from;
   float refine_animation_scale = cca_tracker::Options{}.refine_animation_scale;
@@ -249,7 +250,7 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
   const cca_tracker::Options options =
       with_log({.backend = a.backend, .device = a.device, .detector = a.detector, .relocate = a.relocate,
                 .variant = a.variant, .iterations = a.iterations, .alpha = a.alpha, .first_step = a.first_step,
-                .step = a.step, .refine_scale = a.refine_scale, .refine_from = a.refine_from,
+                .step = a.step, .eyes_step = a.eyes_step, .refine_scale = a.refine_scale, .refine_from = a.refine_from,
                 .refine_animation_scale = a.refine_animation_scale, .motion_prediction = a.motion_prediction,
                 .train_invariance = a.train_invariance, .brightness_rows = a.brightness_rows, .log = nullptr},
                log);
@@ -259,15 +260,14 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
 
 VideoArguments video_arguments(const std::string& backend, const std::string& device, const std::string& detector,
                                bool relocate, int max_frames, int variant, int iterations, float alpha,
-                               float first_step, float step, float refine_scale, int refine_from,
+                               float first_step, float step, float eyes_step, float refine_scale, int refine_from,
                                float refine_animation_scale, float motion_prediction, bool train_invariance,
                                int brightness_rows, int max_faces, int detect_every, int forget_after,
                                int init_frames) {
-  VideoArguments a{backend,      device,      detector,
-                   relocate,     variant,     iterations,
-                   alpha,        first_step,  step,
-                   refine_scale, refine_from, refine_animation_scale,
-                   motion_prediction, train_invariance, brightness_rows, {}};
+  VideoArguments a{backend,      device,     detector,    relocate,
+                   variant,      iterations, alpha,       first_step,
+                   step,         eyes_step,  refine_scale, refine_from,
+                   refine_animation_scale, motion_prediction, train_invariance, brightness_rows, {}};
   a.video.max_frames = max_frames;
   a.video.max_faces = max_faces;
   a.video.detect_every = detect_every;
@@ -279,12 +279,12 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
 // The keyword arguments of track_video and track_video_csv after the video, init, backend and model.
 #define CCA_VIDEO_PARAMETERS                                                                                       \
   const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
-      int iterations, float alpha, float first_step, float step, float refine_scale, int refine_from,              \
-      float refine_animation_scale, float motion_prediction, bool train_invariance, int brightness_rows,           \
+      int iterations, float alpha, float first_step, float step, float eyes_step, float refine_scale,               \
+      int refine_from, float refine_animation_scale, float motion_prediction, bool train_invariance, int brightness_rows,           \
       int max_faces, int detect_every, int forget_after, int init_frames, const py::object &log
 #define CCA_VIDEO_ARGUMENTS                                                                                        \
   video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,  \
-                  refine_scale, refine_from, refine_animation_scale, motion_prediction, train_invariance,           \
+                  eyes_step, refine_scale, refine_from, refine_animation_scale, motion_prediction, train_invariance,           \
                   brightness_rows, max_faces, detect_every, forget_after, init_frames)
 
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
@@ -394,13 +394,14 @@ PYBIND11_MODULE(_core, m) {
                         "(H x W uint8 grey, or H x W x 3 BGR) decoded by any means.")
       .def(py::init([](const py::object& model, const std::string& backend, const std::string& device,
                        const std::string& detector, bool relocate, int variant, int iterations, float alpha,
-                       float first_step, float step, float refine_scale, int refine_from,
+                       float first_step, float step, float eyes_step, float refine_scale, int refine_from,
                        float refine_animation_scale, float motion_prediction, bool train_invariance,
                        int brightness_rows, const py::object& log) {
              return std::make_unique<PyTracker>(
                  model, with_log({.backend = backend, .device = device, .detector = detector, .relocate = relocate,
                                   .variant = variant, .iterations = iterations, .alpha = alpha,
-                                  .first_step = first_step, .step = step, .refine_scale = refine_scale,
+                                  .first_step = first_step, .step = step, .eyes_step = eyes_step,
+                                  .refine_scale = refine_scale,
                                   .refine_from = refine_from, .refine_animation_scale = refine_animation_scale,
                                   .motion_prediction = motion_prediction, .train_invariance = train_invariance,
                                   .brightness_rows = brightness_rows, .log = nullptr},
@@ -408,14 +409,15 @@ PYBIND11_MODULE(_core, m) {
            }),
            "model"_a = py::none(), "backend"_a = "auto", "device"_a = "", "detector"_a = "auto", "relocate"_a = true,
            "variant"_a = 3, "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,
-           "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,
-           "refine_from"_a = cca_tracker::Options{}.refine_from,
+           "step"_a = cca_tracker::Options{}.step, "eyes_step"_a = cca_tracker::Options{}.eyes_step,
+           "refine_scale"_a = cca_tracker::Options{}.refine_scale, "refine_from"_a = cca_tracker::Options{}.refine_from,
            "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,
            "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,
            "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "log"_a = py::none(),
            "backend: cpu, vulkan or auto; device: Vulkan device index or name part; detector: auto, dlib or haar "
            "(for init='auto' and for finding a lost face when relocate); first_step, step: the fraction of each update "
-           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); refine_scale, "
+           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); eyes_step: the "
+           "eyes-and-brows stage's own fraction (0: as the others; 1 reads blinks more fully); refine_scale, "
            "refine_from, refine_animation_scale: the second regression per stage near the answer (0: none); "
            "motion_prediction: the fraction of the last frame's head motion each frame starts ahead; brightness_rows: "
            "training rows per stage that are changes of light (0: none, as the paper); log: a callable for one-line "
@@ -451,8 +453,8 @@ PYBIND11_MODULE(_core, m) {
 #define CCA_VIDEO_KEYWORDS                                                                                          \
   py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0, "variant"_a = 3,  \
       "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                  \
-      "step"_a = cca_tracker::Options{}.step, "refine_scale"_a = cca_tracker::Options{}.refine_scale,              \
-      "refine_from"_a = cca_tracker::Options{}.refine_from,                                                        \
+      "step"_a = cca_tracker::Options{}.step, "eyes_step"_a = cca_tracker::Options{}.eyes_step,                    \
+      "refine_scale"_a = cca_tracker::Options{}.refine_scale, "refine_from"_a = cca_tracker::Options{}.refine_from, \
       "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,                                  \
       "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,              \
       "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "max_faces"_a = video.max_faces,                \

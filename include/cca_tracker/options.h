@@ -33,6 +33,10 @@ struct CCA_TRACKER_API Options {
   // (docs/TRACKING.md, "Conditioning").
   float first_step = 0.4f;
   float step = 0.4f;
+  // The eyes-and-brows stage's fraction at every iteration, in (0, 1]; 0: as
+  // above. 1 reads blinks more fully, at some cost in how well two
+  // backends agree (docs/TRACKING.md, "Blinks and the eyes' step").
+  float eyes_step = 0.0f;
   // A second regression per stage, trained on perturbations this fraction of
   // the training ranges, for the iterations from refine_from on; 0: one
   // regression per stage, as the paper (docs/TRACKING.md, "Refinement").

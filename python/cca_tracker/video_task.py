@@ -16,7 +16,7 @@ import cca_tracker
 
 # The options track_video_csv takes besides the video and its start.
 TRACK_OPTIONS = ("backend", "device", "detector", "relocate", "max_frames", "variant", "iterations", "alpha",
-                 "first_step", "step", "refine_scale", "refine_from", "refine_animation_scale", "motion_prediction",
+                 "first_step", "step", "eyes_step", "refine_scale", "refine_from", "refine_animation_scale", "motion_prediction",
                  "train_invariance", "brightness_rows", "max_faces", "detect_every", "forget_after", "init_frames")
 
 _models = {}  # model path ("" for the locator) -> Model, loaded once per worker process

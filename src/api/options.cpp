@@ -24,6 +24,7 @@ face::TrackerOptions tracker_options(const Options& options) {
   out.alpha = options.alpha;
   out.first_step = options.first_step;
   out.step = options.step;
+  out.eyes_step = options.eyes_step;
   out.refinement.scale = options.refine_scale;
   out.refinement.from_iteration = options.refine_from;
   out.refinement.animation_scale = options.refine_animation_scale;

@@ -47,9 +47,8 @@ class HostFrameBuffers {
 // Every iteration of every stage from `start`: the patch maps of the stage's
 // SFI at b, Δb = solve(StageModel, maps) (the stage's entries, in order;
 // its refinement's from settings.refine_from on, where it has one),
-// b ← clamp_animation(b − s·Δb) with s = first_step at the stage's first
-// iteration and `step` after it (BatchSettings). Returns the final b (possibly
-// not usable).
+// b ← clamp_animation(b − s·Δb) with s = settings.step_at(the stage's SFI,
+// iteration). Returns the final b (possibly not usable).
 template <typename Solve>
 State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const SfiLayouts& layouts,
                     const std::vector<LinearStage>& stages, const State& start, const BatchSettings& settings,
@@ -61,7 +60,7 @@ State iterate_frame(const FaceGeometry& geometry, const Camera& camera, const Sf
       patch_maps_at(geometry, camera, b, layouts[stage.sfi], maps);
       const StageModel model(static_cast<int>(k), stage.has_refinement() && it >= settings.refine_from);
       const Eigen::VectorXf& delta = solve(model, static_cast<const PatchMaps&>(maps));
-      const float s = it == 0 ? settings.first_step : settings.step;
+      const float s = settings.step_at(stage.sfi, it);
       for (std::size_t p = 0; p < stage.params.size(); ++p)
         b[stage.params[p]] -= s * delta[static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);

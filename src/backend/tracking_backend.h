@@ -56,9 +56,19 @@ struct BatchSettings {
   // ones (TrackerOptions::first_step, step).
   float first_step = 1.0f;
   float step = 1.0f;
+  // The eyes-and-brows stage's (SFI_2) fraction at every iteration; 0: as
+  // the other stages (TrackerOptions::eyes_step).
+  float eyes_step = 0.0f;
   // A stage's iterations from this one on use its refinement's G, where it
   // has one (TrackerOptions::refinement).
   int refine_from = RefinementOptions{}.from_iteration;
+
+  // The fraction of Δb that a stage on `sfi` applies at its iteration `iteration`.
+  float step_at(SfiKind sfi, int iteration) const {
+    if (sfi == SfiKind::kUpperFace && eyes_step > 0.0f) return eyes_step;
+    return iteration == 0 ? first_step : step;
+  }
+  bool operator==(const BatchSettings&) const = default;
 };
 
 // One of a stage's models: its G, or its refinement's (LinearStage).

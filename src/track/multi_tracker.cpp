@@ -259,7 +259,7 @@ void MultiTracker::submit(std::span<const StreamFrame> frames) {
   }
   // Without a refinement (options_.refinement off) no stage has one, and refine_from is moot.
   backend_->submit(requests_, {options_.iterations, options_.alpha, options_.first_step, options_.step,
-                               options_.refinement.from_iteration});
+                               options_.eyes_step, options_.refinement.from_iteration});
   pending_ = true;
 }
 

@@ -140,6 +140,14 @@ struct TrackerOptions {
   // ("Conditioning") has the figures.
   float first_step = 0.4f;
   float step = 0.4f;
+  // The eyes-and-brows stage's (SFI_2) fraction at every iteration; 0: as
+  // above. Its G reads a closing lid at a fraction of the closure, so damped
+  // steps leave blinks half read: 1 reads them more fully (talking face: 59
+  // blinks found against dlib's 59, 44 with 0.4), but the stage's output
+  // then moves more from frame to frame, and two backends' tracks part more
+  // easily on a sequence whose mouth is misread (docs/TRACKING.md, "Blinks
+  // and the eyes' step"). So it is not the default.
+  float eyes_step = 0.0f;
   // A second G per stage for the iterations near the answer (RefinementOptions).
   RefinementOptions refinement;
   // Each frame starts at the last state plus this fraction of the pose's

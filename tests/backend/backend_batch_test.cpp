@@ -147,6 +147,35 @@ TEST_F(BatchTest, IterationsAndCommittedReferencesFollowTheCpu) {
   }
 }
 
+// The eyes-and-brows stage with a step of its own (BatchSettings::eyes_step),
+// and the batch recorded again whenever the settings change.
+TEST_F(BatchTest, TheEyesOwnStepFollowsTheCpu) {
+  const Streams streams(3);
+  const auto [gpu, cpu] = two_backends(streams, /*cpu_reference=*/true);
+  const BatchSettings damped{3, 1.0f, 0.7f, 0.4f}, eyes_own{3, 1.0f, 0.7f, 0.4f, 1.0f};
+  const std::vector<FrameRequest> batch = streams.requests(false);
+  std::vector<FrameResult> damped_want;
+  for (const BatchSettings* settings : {&eyes_own, &damped, &eyes_own}) {
+    const std::vector<FrameResult> want = run(*cpu, batch, *settings);
+    const std::vector<FrameResult> got = run(*gpu, batch, *settings);
+    if (settings == &damped) damped_want = want;
+    for (std::size_t s = 0; s < batch.size(); ++s) {
+      ASSERT_TRUE(want[s].state.allFinite());
+      const float scale = 1.0f + want[s].state.cwiseAbs().maxCoeff();
+      EXPECT_THAT(got[s].state, testing::MaxAbsDiffWithin(want[s].state, 1e-4f * scale))
+          << "eyes step " << settings->eyes_step << ", stream " << s;
+    }
+  }
+  // The eyes' own step changes the eye units only where the stage moved them.
+  const std::vector<FrameResult> own = run(*cpu, batch, eyes_own);
+  bool differs = false;
+  for (std::size_t s = 0; s < batch.size(); ++s) {
+    EXPECT_EQ(own[s].state.head<kPoseSize>(), damped_want[s].state.head<kPoseSize>()) << "the pose stage's steps are its own";
+    differs = differs || own[s].state[kEyesClosed] != damped_want[s].state[kEyesClosed];
+  }
+  EXPECT_TRUE(differs) << "the eyes' stage took other steps";
+}
+
 TEST_F(BatchTest, ABatchIsOneSubmit) {
   const Streams streams(3);
   const auto gpu = make_backend(streams.layouts);

@@ -124,6 +124,14 @@ def test_track_video_csv_is_cca_tracks_file(seq, tmp_path):
     got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
                                       first_step=0.3, step=0.3)
     assert got.text == damped.read_bytes() != out.read_bytes()
+    # The eyes' own step as cca-track's --eyes-step.
+    eyes = tmp_path / "eyes.csv"
+    subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),
+                    "--out", str(eyes), "--backend", "cpu", "--frames", "5", "--eyes-step", "1"],
+                   check=True, capture_output=True)
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init=seq / "init.json", backend="cpu", max_frames=5,
+                                      eyes_step=1.0)
+    assert got.text == eyes.read_bytes() != out.read_bytes()
     # So do the refinement and the motion prediction (--refine-scale, --refine-from, --predict).
     paper = tmp_path / "paper.csv"
     subprocess.run([os.environ["CCA_TRACK_EXE"], str(seq / "video.mp4"), "--init", str(seq / "init.json"),

@@ -126,6 +126,44 @@ TEST(Tracker, ReadsAnUpperLipLoweredBelowItsStart) {
   EXPECT_LT(scene.vertex_error(t.state, lowered), 0.01);
 }
 
+// A closing lid hides what x_ref holds, and the eyes' G reads it at a
+// fraction of the closure; damped steps (0.4) then leave a blink half read
+// by the end of its frames. The eyes' stage at full steps reads more of it
+// and comes back to the open eye when the blink is over.
+TEST(Tracker, TheEyesOwnStepReadsMoreOfABlink) {
+  const Scene scene;
+  const State start = start_state();
+  constexpr float kClosure[] = {0.0f, 0.0f, 0.45f, 0.85f, 1.0f, 1.0f, 0.8f, 0.4f, 0.1f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+  auto blink = [&](float eyes_step, float& peak, float& after, float& missed) {
+    TrackerOptions options;
+    options.eyes_step = eyes_step;
+    Tracker tracker(scene.geometry(), scene.camera(), start, scene.grey_at(start), options);
+    peak = -1.0f;
+    missed = 0.0f;
+    TrackedFrame t;
+    for (float closure : kClosure) {
+      State b = start;
+      b[kEyesClosed] = closure;
+      t = tracker.track(scene.grey_at(b));
+      EXPECT_TRUE(t.success);
+      EXPECT_LT(scene.vertex_error(t.state, b), 0.01) << "eyes step " << eyes_step << ", closure " << closure;
+      peak = std::max(peak, t.state[kEyesClosed]);
+      missed += std::abs(t.state[kEyesClosed] - closure);
+    }
+    after = t.state[kEyesClosed];
+  };
+  float damped_peak = 0, damped_after = 0, damped_missed = 0, own_peak = 0, own_after = 0, own_missed = 0;
+  blink(0.0f, damped_peak, damped_after, damped_missed);
+  blink(1.0f, own_peak, own_after, own_missed);
+  std::printf("blink peak read %.3f with damped steps, %.3f with the eyes' own full step (truth 1); after it %.3f / "
+              "%.3f; closure missed, summed over the frames: %.3f / %.3f\n",
+              damped_peak, own_peak, damped_after, own_after, damped_missed, own_missed);
+  EXPECT_GT(own_peak, damped_peak + 0.05f);
+  EXPECT_LT(own_missed, 0.85f * damped_missed);
+  EXPECT_LT(own_peak, 1.1f);
+  EXPECT_NEAR(own_after, 0.0f, 0.05f);
+}
+
 TEST(Tracker, FollowsASixtyFrameSequence) {
   const Scene scene;
   Tracker tracker(scene.geometry(), scene.camera(), trajectory(0), scene.grey_at(trajectory(0)), {});

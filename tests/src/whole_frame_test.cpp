@@ -61,7 +61,9 @@ FrameResult by_single_passes(CpuBackend& backend, const Scene& scene, int s, con
       std::vector<Eigen::VectorXf> delta(1);
       backend.solve(StageModel(static_cast<int>(k), stage.has_refinement() && it >= settings.refine_from), one,
                     {&pointer, 1}, delta);
-      const float step = it == 0 ? settings.first_step : settings.step;
+      // The eyes-and-brows stage takes its own step where one is set.
+      const bool own = stage.sfi == SfiKind::kUpperFace && settings.eyes_step > 0.0f;
+      const float step = own ? settings.eyes_step : it == 0 ? settings.first_step : settings.step;
       for (std::size_t p = 0; p < stage.params.size(); ++p)
         b[stage.params[p]] -= step * delta[0][static_cast<Eigen::Index>(p)];
       b = clamp_animation(b);
@@ -89,7 +91,7 @@ TEST_P(WholeFrame, EqualsTheSinglePassesBitForBit) {
     batched.set_frame(s, scene.frames[s]);
     single.set_frame(s, scene.frames[s]);
   }
-  const BatchSettings settings{3, 0.8f, 0.7f, 0.4f};
+  const BatchSettings settings{3, 0.8f, 0.7f, 0.4f, 0.9f};  // the eyes' stage its own step
   std::vector<State> finals(kStreams);
   bool clamped = false;
   for (int frame = 0; frame < 3; ++frame) {

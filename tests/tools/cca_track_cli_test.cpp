@@ -65,6 +65,7 @@ TEST_F(CcaTrackCli, BadInputFailsCleanly) {
       {video + init + out + " --backend metal", "not available"},
       {video + init + out + " --step 0", "step must be in (0, 1]"},
       {video + init + out + " --first-step 1.5", "first_step must be in (0, 1]"},
+      {video + init + out + " --eyes-step -0.5", "eyes_step must be 0 or in (0, 1]"},
       {video + init + out + " --refine-scale 1", "refinement.scale must be in [0, 1)"},
       {video + init + out + " --predict -0.5", "motion_prediction must be in [0, 1]"},
       {video + init + out + " --region-correlation 1", "regions.min_correlation must be in (-1, 1)"},

@@ -235,6 +235,10 @@ int main(int argc, char** argv) {
                  "fraction of Δb applied at the later iterations (eq. 10: 1; damped steps keep the iterations from "
                  "overshooting, see docs/TRACKING.md, Conditioning)")
       ->capture_default_str();
+  app.add_option("--eyes-step", args.tracker.eyes_step,
+                 "fraction of Δb applied at every iteration of the eyes-and-brows stage (0: as --first-step/--step; "
+                 "1 reads blinks more fully, see docs/TRACKING.md, Blinks and the eyes' step)")
+      ->capture_default_str();
   app.add_option("--refine-scale", args.tracker.refinement.scale,
                  "train a second G per stage on perturbations this fraction of the training ranges, for the "
                  "iterations near the answer (0: one G, as the paper)")

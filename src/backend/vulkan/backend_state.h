@@ -78,13 +78,9 @@ struct BackendState {
   // What the batch command buffer was recorded for.
   struct Recording {
     std::uint32_t slots = 0;
-    int iterations = -1;
-    float alpha = -1;
-    float first_step = -1;
-    float step = -1;
-    int refine_from = -1;
+    BatchSettings settings;
     bool profiled = false;
-    auto operator<=>(const Recording&) const = default;
+    bool operator==(const Recording&) const = default;
   };
   bool recording_stale(const Recording& wanted) const;
   void record_batch(vkc::CommandBuffer& cmd, const Recording& r);

@@ -70,7 +70,8 @@ bool BackendState::recording_stale(const Recording& wanted) const {
 void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
   const std::vector<StageShape>& stages = streams.stages();
   const std::uint32_t n = r.slots;
-  const bool candidates = r.alpha < 1.0f;
+  const BatchSettings& settings = r.settings;
+  const bool candidates = settings.alpha < 1.0f;
   std::uint32_t used = 0;
   for (const StageShape& shape : stages) used |= sfi_bit(shape.sfi);
   const std::string region = " · " + std::to_string(n) + (n == 1 ? " stream" : " streams");
@@ -85,7 +86,7 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
       bound = stage;
     }
     push.slot_count = n;
-    push.alpha = r.alpha;
+    push.alpha = settings.alpha;
     cmd.push_constants(pipelines.layout(), push);
     cmd.bind_pipeline(pipelines.get(batch_key(kernel, stage, candidates)));
     const std::string& sfi = streams.layouts()[stages[stage].sfi].name;
@@ -107,25 +108,25 @@ void BackendState::record_batch(vkc::CommandBuffer& cmd, const Recording& r) {
       pass(Kernel::kCommit, stage, push_of(blocks(stage)), blocks(stage), n);
     }
   const int last_stage = static_cast<int>(stages.size()) - 1;
-  if (r.iterations == 0) {
+  if (settings.iterations == 0) {
     pass(Kernel::kStep, 0, push_of(blocks(0), FACE_STEP_INIT | FACE_STEP_FINAL, used), n, 1);
   } else {
     pass(Kernel::kStep, 0, push_of(blocks(0), FACE_STEP_INIT, sfi_bit(stages[0].sfi)), n, 1);
   }
   for (int stage = 0; stage <= last_stage; ++stage) {
     const StageShape& shape = stages[stage];
-    for (int it = 0; it < r.iterations; ++it) {
+    for (int it = 0; it < settings.iterations; ++it) {
       // The refinement's G (and bias) from refine_from on; the step pass adds the bias when several blocks sum.
-      const std::uint32_t refinement = shape.models == 2 && it >= r.refine_from ? 1u : 0u;
+      const std::uint32_t refinement = shape.models == 2 && it >= settings.refine_from ? 1u : 0u;
       shaders::FacePush solve = push_of(blocks(stage));
       solve.refinement = refinement;
       pass(Kernel::kSolve, stage, solve, blocks(stage), n);
-      const bool last = stage == last_stage && it == r.iterations - 1;
-      const SfiKind next = it + 1 < r.iterations ? shape.sfi : stages[std::min(stage + 1, last_stage)].sfi;
+      const bool last = stage == last_stage && it == settings.iterations - 1;
+      const SfiKind next = it + 1 < settings.iterations ? shape.sfi : stages[std::min(stage + 1, last_stage)].sfi;
       const std::uint32_t mode = FACE_STEP_UPDATE | (last ? FACE_STEP_FINAL : 0u);
       shaders::FacePush push =
           push_of(blocks(stage), mode, last ? used : sfi_bit(next), shape.param_first, shape.params);
-      push.step = it == 0 ? r.first_step : r.step;
+      push.step = settings.step_at(shape.sfi, it);
       push.refinement = refinement;
       pass(Kernel::kStep, stage, push, n, 1);
     }
@@ -196,8 +197,7 @@ void BackendState::submit_batch(std::span<const FrameRequest> requests, const Ba
     e.flags = q.commit_reference && has_candidate_[q.stream] ? FACE_BATCH_COMMIT : 0u;
   }
 
-  const Recording wanted{n,           settings.iterations,  settings.alpha,         settings.first_step,
-                         settings.step, settings.refine_from, batch_profile.active()};
+  const Recording wanted{n, settings, batch_profile.active()};
   if (recording_stale(wanted)) {
     context.record_batch([&](vkc::CommandBuffer& cmd) { record_batch(cmd, wanted); });
     recorded_ = wanted;
