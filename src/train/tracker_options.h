@@ -140,8 +140,8 @@ struct TrackerOptions {
   // ("Conditioning") has the figures.
   float first_step = 0.4f;
   float step = 0.4f;
-  // The eyes-and-brows stage's (SFI_2) fraction at every iteration; 0: as
-  // above. Its G reads a closing lid at a fraction of the closure, so damped
+  // The eyes-and-brows stage's (SFI_2, variants 2 and 3) fraction at every
+  // iteration; 0: as above. Its G reads a closing lid at a fraction of the closure, so damped
   // steps leave blinks half read: 1 reads them more fully (talking face: 59
   // blinks found against dlib's 59, 44 with 0.4), but the stage's output
   // then moves more from frame to frame, and two backends' tracks part more
