@@ -250,8 +250,9 @@ cca_tracker::VideoTrack run_track_video(const py::object& path, const py::object
   const cca_tracker::Options options =
       with_log({.backend = a.backend, .device = a.device, .detector = a.detector, .relocate = a.relocate,
                 .variant = a.variant, .iterations = a.iterations, .alpha = a.alpha, .first_step = a.first_step,
-                .step = a.step, .eyes_step = a.eyes_step, .refine_scale = a.refine_scale, .refine_from = a.refine_from,
-                .refine_animation_scale = a.refine_animation_scale, .motion_prediction = a.motion_prediction,
+                .step = a.step, .eyes_step = a.eyes_step, .refine_scale = a.refine_scale,
+                .refine_from = a.refine_from, .refine_animation_scale = a.refine_animation_scale,
+                .motion_prediction = a.motion_prediction,
                 .train_invariance = a.train_invariance, .brightness_rows = a.brightness_rows, .log = nullptr},
                log);
   py::gil_scoped_release unlocked;
@@ -279,13 +280,13 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
 // The keyword arguments of track_video and track_video_csv after the video, init, backend and model.
 #define CCA_VIDEO_PARAMETERS                                                                                       \
   const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
-      int iterations, float alpha, float first_step, float step, float eyes_step, float refine_scale,               \
-      int refine_from, float refine_animation_scale, float motion_prediction, bool train_invariance, int brightness_rows,           \
-      int max_faces, int detect_every, int forget_after, int init_frames, const py::object &log
+      int iterations, float alpha, float first_step, float step, float eyes_step, float refine_scale,              \
+      int refine_from, float refine_animation_scale, float motion_prediction, bool train_invariance,               \
+      int brightness_rows, int max_faces, int detect_every, int forget_after, int init_frames, const py::object &log
 #define CCA_VIDEO_ARGUMENTS                                                                                        \
   video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,  \
-                  eyes_step, refine_scale, refine_from, refine_animation_scale, motion_prediction, train_invariance,           \
-                  brightness_rows, max_faces, detect_every, forget_after, init_frames)
+                  eyes_step, refine_scale, refine_from, refine_animation_scale, motion_prediction,                 \
+                  train_invariance, brightness_rows, max_faces, detect_every, forget_after, init_frames)
 
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
                   CCA_VIDEO_PARAMETERS) {
@@ -416,8 +417,8 @@ PYBIND11_MODULE(_core, m) {
            "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "log"_a = py::none(),
            "backend: cpu, vulkan or auto; device: Vulkan device index or name part; detector: auto, dlib or haar "
            "(for init='auto' and for finding a lost face when relocate); first_step, step: the fraction of each update "
-           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); eyes_step: the "
-           "eyes-and-brows stage's own fraction (0: as the others; 1 reads blinks more fully); refine_scale, "
+           "applied at a stage's first iteration and at the later ones (1: the paper's; default damped); eyes_step: "
+           "the eyes-and-brows stage's own fraction (0: as the others; 1 reads blinks more fully); refine_scale, "
            "refine_from, refine_animation_scale: the second regression per stage near the answer (0: none); "
            "motion_prediction: the fraction of the last frame's head motion each frame starts ahead; brightness_rows: "
            "training rows per stage that are changes of light (0: none, as the paper); log: a callable for one-line "

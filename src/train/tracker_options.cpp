@@ -15,7 +15,7 @@ void TrackerOptions::Check() const {
   if (!(alpha >= 0.0f && alpha <= 1.0f)) fail("alpha must be in [0, 1]");
   if (!(first_step > 0.0f && first_step <= 1.0f)) fail("first_step must be in (0, 1]");
   if (!(step > 0.0f && step <= 1.0f)) fail("step must be in (0, 1]");
-  if (!(eyes_step == 0.0f || (eyes_step > 0.0f && eyes_step <= 1.0f))) fail("eyes_step must be 0 or in (0, 1]");
+  if (!(eyes_step >= 0.0f && eyes_step <= 1.0f)) fail("eyes_step must be 0 or in (0, 1]");
   if (!(refinement.scale >= 0.0f && refinement.scale < 1.0f)) fail("refinement.scale must be in [0, 1)");
   if (!(refinement.animation_scale > 0.0f && refinement.animation_scale <= 1.0f))
     fail("refinement.animation_scale must be in (0, 1]");

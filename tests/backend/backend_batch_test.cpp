@@ -166,11 +166,12 @@ TEST_F(BatchTest, TheEyesOwnStepFollowsTheCpu) {
           << "eyes step " << settings->eyes_step << ", stream " << s;
     }
   }
-  // The eyes' own step changes the eye units only where the stage moved them.
+  // Only the eyes' stage steps otherwise: the pose (its stage runs first) is the same, the lids are not.
   const std::vector<FrameResult> own = run(*cpu, batch, eyes_own);
   bool differs = false;
   for (std::size_t s = 0; s < batch.size(); ++s) {
-    EXPECT_EQ(own[s].state.head<kPoseSize>(), damped_want[s].state.head<kPoseSize>()) << "the pose stage's steps are its own";
+    EXPECT_EQ(own[s].state.head<kPoseSize>(), damped_want[s].state.head<kPoseSize>())
+        << "the pose stage's steps are its own";
     differs = differs || own[s].state[kEyesClosed] != damped_want[s].state[kEyesClosed];
   }
   EXPECT_TRUE(differs) << "the eyes' stage took other steps";
