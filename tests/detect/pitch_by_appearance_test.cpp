@@ -1,0 +1,58 @@
+// scripts/pitch_by_appearance.py as a user runs it: on a cca-synth sequence
+// whose head turns ±35°, a search centred 4° off the rendered pitch comes
+// back to it; bad input is refused with a message and a non-zero exit.
+#include "../src/test_data.h"
+#include "tool_runner.h"
+#include "detect/detector_choice.h"
+#include "io/track_csv.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace face {
+namespace {
+
+using testing::ToolRun;
+
+class PitchByAppearance : public testing::ToolTest {
+ protected:
+  ToolRun search(const std::string& arguments) const {
+    return run(CCA_PYTHON, "'" CCA_SCRIPT "' --cca-track '" CCA_TRACK_EXE "' --track-flags '--model " +
+                               testing::model_path() + " --backend cpu' " + arguments);
+  }
+};
+
+TEST_F(PitchByAppearance, FindsTheRenderedPitchFromASearchCentredElsewhere) {
+  if (!dlib_built_in()) GTEST_SKIP() << "the landmark fit needs dlib";
+  make_sequence(CCA_SYNTH_EXE, testing::model_path(), 300,
+                "--seed 3 --max-yaw 35 --width 640 --height 480 --face-px 160");
+  const ToolRun r = search("'" + path("seq/video.mp4") + "' --around 4 --span 8 --step 4 --json '" +
+                           path("pitch.json") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(path("pitch.json"));
+  const nlohmann::json figures = nlohmann::json::parse(in);
+  const double truth = read_track_csv(path("seq/truth.csv")).at(0).state[kRx];
+  // Measured: -0.3° (the candidate at 0° best, 0.868 against 0.814 and 0.791
+  // at ±4°); plain --init auto reads -1.0°.
+  EXPECT_FALSE(figures.at("at_edge").get<bool>()) << r.out;
+  EXPECT_NEAR(figures.at("pitch_deg").get<double>(), truth, 1.5) << r.out;
+  EXPECT_EQ(figures.at("candidates").size(), 5u);
+  EXPECT_NE(r.out.find("pitch by appearance: "), std::string::npos) << r.out;
+}
+
+TEST_F(PitchByAppearance, RefusesAMissingVideoAndBadSteps) {
+  const int before = file_count();
+  ToolRun r = search("'" + path("none.mp4") + "' --json '" + path("p.json") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("error: no such video: " + path("none.mp4")), std::string::npos) << r.err;
+  r = search("'" + path("none.mp4") + "' --step 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--step and --hold must be positive"), std::string::npos) << r.err;
+  EXPECT_EQ(file_count(), before) << "nothing is written on bad input";
+}
+
+}  // namespace
+}  // namespace face
