@@ -2,21 +2,24 @@
 """Which start pitch lets the tracker explain a video's frames best.
 
 2-D landmarks hold a head's pitch weakly: where a detector puts the jaw, nose
-tip and chin decides it (docs/TRACKING.md, "The automatic start's pitch").
-The frames themselves say more once the head turns: a mesh tilted the wrong
-way warps the face wrongly as it yaws, and the tracker's confidence (1 − its
-normalized residual) falls. This tracks VIDEO from starts fitted with the pitch
-held at each candidate (cca-track --init auto --init-pitch C
---init-pitch-sigma HOLD, the rest of the start fitted to the landmarks as
-usual), averages the confidence over the frames, and reports the candidate
-with the highest, refined by a parabola through it and its neighbours.
+tip and chin decides it (docs/TRACKING.md, "The automatic start's pitch,
+three more tries"). The frames themselves say more once the head turns: a
+mesh tilted the wrong way warps the face wrongly as it yaws, and the
+tracker's confidence (1 − its normalized residual) falls. This tracks VIDEO
+from starts fitted with the pitch held at each candidate (cca-track --init
+auto --init-pitch C --init-pitch-sigma HOLD, the rest of the start fitted to
+the landmarks as usual), averages the confidence over the frames, and reports
+the candidate with the highest, refined by a parabola through it and its
+neighbours.
 
-It needs head motion: on synthetic sequences with ±35° of yaw it found the
-true pitch within 3° on all six tried; with small motion (yaw within ±10°) it
-was off by up to 6° (docs/TRACKING.md, "The pitch by appearance").
+It needs head motion: on 12 synthetic sequences with ±35° of yaw it found
+the true pitch within 1.4°; with small motion (yaw within ±10°) it was off by
+up to 6° (docs/TRACKING.md, "The pitch by appearance"). It needs the whole
+video first, so it serves files, not live sources.
 
-Usage: scripts/pitch_by_appearance.py VIDEO [--build build | --cca-track EXE] [--around DEG]
-       [--span 12] [--step 3] [--json OUT.json] [--track-flags "..."]
+Usage: scripts/pitch_by_appearance.py VIDEO [--build build | --cca-track EXE]
+       [--around DEG] [--span 12] [--step 3] [--hold 0.2] [--json OUT.json]
+       [--track-flags "..."]
 """
 
 import argparse
@@ -24,6 +27,7 @@ import csv
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -78,7 +82,8 @@ def main():
     parser = argparse.ArgumentParser(
         description="Finds the start pitch under which cca-track explains VIDEO's frames best (the tracker's mean "
         "confidence over candidate pitches, each start otherwise fitted to the landmarks as --init auto does).")
-    parser.add_argument("video", help="the video (or image folder, pattern) to track")
+    parser.add_argument("video", help="the video file, image folder or pattern to track (not a live source: "
+                        "every candidate tracks it whole)")
     parser.add_argument("--build", default="build", help="build folder holding tools/cca-track/cca-track")
     parser.add_argument("--cca-track", help="the cca-track to run (default: the one in --build)")
     parser.add_argument("--around", type=float, help="the search's centre in degrees (default: the pitch of "
@@ -92,14 +97,17 @@ def main():
     args = parser.parse_args()
     if not (args.step > 0 and args.span >= args.step and args.hold > 0):
         parser.error("--step and --hold must be positive and --span at least --step")
-    if not os.path.exists(args.video):
+    if "%" not in args.video and not os.path.exists(args.video):
         fail(f"no such video: {args.video}")
     cca_track = args.cca_track or os.path.join(args.build, "tools", "cca-track", "cca-track")
     if not os.access(cca_track, os.X_OK):
         fail(f"no cca-track at {cca_track} (build it first: scripts/setup.sh)")
-    flags = args.track_flags.split()
+    if args.json and not os.access(os.path.dirname(os.path.abspath(args.json)), os.W_OK):
+        fail(f"cannot write {args.json}: its folder does not exist or is not writable")
+    flags = shlex.split(args.track_flags)
 
     with tempfile.TemporaryDirectory(prefix="pitch_by_appearance.") as scratch:
+        print("pitch_by_appearance: plain --init auto", file=sys.stderr)
         free_rows = track(cca_track, args.video, os.path.join(scratch, "free.csv"), flags)
         free = summary(free_rows)
         around = free["start_pitch_deg"] if args.around is None else args.around
@@ -133,15 +141,19 @@ def main():
         print(f"note: the head turns little (95% of frames within {p95:.1f} deg of yaw); with small motion the "
               "answer was up to 6 deg off on synthetic sequences")
     if refined is not None:
-        print(f"to track from it: cca-track {args.video} --init auto --init-pitch {answer:.1f} --init-pitch-sigma {args.hold}")
+        print(f"to track from it: cca-track {args.video} --init auto --init-pitch {answer:.1f} "
+              f"--init-pitch-sigma {args.hold}")
     if args.json:
         figures = {"video": args.video, "plain": free, "candidates": candidates, "best_deg": centres[best],
                    "pitch_deg": answer, "at_edge": refined is None, "yaw_p95_deg": p95}
         partial = args.json + ".partial"
-        with open(partial, "w") as f:
-            json.dump(figures, f, indent=1)
-            f.write("\n")
-        os.replace(partial, args.json)
+        try:
+            with open(partial, "w") as f:
+                json.dump(figures, f, indent=1)
+                f.write("\n")
+            os.replace(partial, args.json)
+        except OSError as e:
+            fail(f"cannot write {args.json}: {e.strerror}")
 
 
 if __name__ == "__main__":

@@ -71,6 +71,7 @@ struct Problem {
   Eigen::Matrix<double, kPoseSize, 1> smooth_weight = Eigen::Matrix<double, kPoseSize, 1>::Zero();
   std::vector<double> robust;  // per match: the robust loss's weight (1: trusted)
   double pitch_weight = 0;     // 1 / (pitch_sigma_deg·√K) per frame (0: no pitch prior)
+  double pitch_center = 0;     // degrees
 
   int frames() const { return static_cast<int>(targets.size()); }
   int unknowns() const { return model.shape_count + kFrameUnknowns * frames(); }
@@ -100,7 +101,7 @@ struct Problem {
       out[2 * m + 1] = (v - targets[k][m].y()) * w;
     }
     out.segment<kAnimationSize>(2 * model.size()) = a.cwiseProduct(animation_weight);
-    out[2 * model.size() + kAnimationSize] = f[0] * pitch_weight;
+    out[2 * model.size() + kAnimationSize] = (f[0] - pitch_center) * pitch_weight;
   }
 
   Eigen::VectorXd residuals(const Eigen::VectorXd& theta) const {
@@ -161,6 +162,7 @@ void LandmarkSequenceFitOptions::Check() const {
   if (iterations < 1) fail("iterations must be at least 1");
   if (robust_rounds < 0 || robust_rounds > 10) fail("robust_rounds must be in 0..10");
   if (!(pitch_sigma_deg >= 0.0f)) fail("pitch_sigma_deg must not be negative");
+  if (!(std::abs(pitch_center_deg) <= 90.0f)) fail("pitch_center_deg must be in [-90, 90]");
   if (!(rotation_smoothness_deg >= 0.0f) || !(translation_smoothness >= 0.0f))
     fail("the smoothness spreads must not be negative");
 }
@@ -216,6 +218,7 @@ LandmarkSequenceFit fit_landmark_sequence(std::span<const std::optional<std::vec
   // Counted once for the whole window, not once per frame (the frames' pitches are one head's).
   if (options.pitch_sigma_deg > 0.0f)
     problem.pitch_weight = 1.0 / (options.pitch_sigma_deg * std::sqrt(static_cast<double>(used.size())));
+  problem.pitch_center = options.pitch_center_deg;
   if (options.rotation_smoothness_deg > 0.0f && options.translation_smoothness > 0.0f) {
     for (size_t i = 0; i + 2 < used.size(); ++i)
       if (used[i + 2] == used[i] + 2) problem.smooth.push_back(static_cast<int>(i));

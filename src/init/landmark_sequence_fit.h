@@ -51,10 +51,13 @@ struct LandmarkSequenceFitOptions {
   float rotation_smoothness_deg = 0.5f;  // degrees per frame² (0: frames independent)
   float translation_smoothness = 0.01f;  // model units per frame² (0: frames independent)
   int iterations = 60;  // Levenberg-Marquardt iterations at most
-  // A prior on the head's pitch around level over the frames (counted once),
-  // in degrees (0: none): 2-D points hold pitch weakly, and it trades off
-  // against the brow, nose and chin shape units.
+  // A prior on the head's pitch over the frames (counted once), in degrees
+  // (0: none). 2-D points hold pitch weakly: it trades off against the brow,
+  // nose and chin shape units, and where a detector puts its points decides
+  // it. Its centre is level unless the camera is known to look up or down at
+  // the face, or the pitch was found otherwise (scripts/pitch_by_appearance.py).
   float pitch_sigma_deg = 0.0f;
+  float pitch_center_deg = 0.0f;
   // Refits with Cauchy weights on each landmark's mean error (see the .cpp; 0: plain least squares).
   int robust_rounds = 0;
 

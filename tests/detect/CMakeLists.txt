@@ -16,3 +16,11 @@ cca_add_tool_test(detect_landmarks_cli_test SOURCES landmarks_cli_test.cpp LIBS 
 # cca-track --max-faces on cca-synth's two- and three-face sequences.
 cca_add_tool_test(detect_multi_face_cli_test SOURCES multi_face_cli_test.cpp LIBS facedetect detect_test_support
                   TOOLS cca-track cca-synth)
+# scripts/pitch_by_appearance.py on a cca-synth sequence with a turning head.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+cca_add_tool_test(detect_pitch_by_appearance_test SOURCES pitch_by_appearance_test.cpp
+                  LIBS facedetect nlohmann_json::nlohmann_json TOOLS cca-track cca-synth)
+if(TARGET detect_pitch_by_appearance_test)
+  target_compile_definitions(detect_pitch_by_appearance_test PRIVATE CCA_PYTHON="${Python3_EXECUTABLE}"
+    CCA_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/pitch_by_appearance.py")
+endif()

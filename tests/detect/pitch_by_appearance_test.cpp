@@ -1,6 +1,7 @@
 // scripts/pitch_by_appearance.py as a user runs it: on a cca-synth sequence
 // whose head turns ±35°, a search centred 4° off the rendered pitch comes
-// back to it; bad input is refused with a message and a non-zero exit.
+// back to it; bad input is refused with a message and a non-zero exit
+// before any tracking.
 #include "../src/test_data.h"
 #include "tool_runner.h"
 #include "detect/detector_choice.h"
@@ -43,7 +44,7 @@ TEST_F(PitchByAppearance, FindsTheRenderedPitchFromASearchCentredElsewhere) {
   EXPECT_NE(r.out.find("pitch by appearance: "), std::string::npos) << r.out;
 }
 
-TEST_F(PitchByAppearance, RefusesAMissingVideoAndBadSteps) {
+TEST_F(PitchByAppearance, RefusesBadInputBeforeTracking) {
   const int before = file_count();
   ToolRun r = search("'" + path("none.mp4") + "' --json '" + path("p.json") + "'");
   EXPECT_EQ(r.status, 1);
@@ -51,6 +52,10 @@ TEST_F(PitchByAppearance, RefusesAMissingVideoAndBadSteps) {
   r = search("'" + path("none.mp4") + "' --step 0");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--step and --hold must be positive"), std::string::npos) << r.err;
+  // Said before any tracking, not after minutes of it.
+  r = search("'" CCA_SCRIPT "' --json '" + path("no/such/folder/p.json") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot write " + path("no/such/folder/p.json")), std::string::npos) << r.err;
   EXPECT_EQ(file_count(), before) << "nothing is written on bad input";
 }
 

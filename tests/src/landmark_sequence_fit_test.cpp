@@ -159,6 +159,27 @@ TEST(LandmarkSequenceFit, APitchPriorPullsTheStartTowardsLevel) {
   EXPECT_GT(pulled.face.state[kRx], 0.0f) << "the points still say the head is pitched";
 }
 
+TEST(LandmarkSequenceFit, APitchPriorCentredElsewherePullsTheStartThere) {
+  // Landmarks offset a little to make the pitch ambiguous, as a detector's are:
+  // the prior's centre then decides which way the fit leans.
+  KnownFace face(10);
+  const auto points = face.landmarks(1.0f, 3);
+  const auto plain = fit_landmark_sequence(points, testing::candide(), face.camera, {360, 288});
+  LandmarkSequenceFitOptions down, up;
+  down.pitch_sigma_deg = up.pitch_sigma_deg = 0.5f;
+  down.pitch_center_deg = 8.0f;
+  up.pitch_center_deg = -8.0f;
+  const auto towards_down = fit_landmark_sequence(points, testing::candide(), face.camera, {360, 288}, down);
+  const auto towards_up = fit_landmark_sequence(points, testing::candide(), face.camera, {360, 288}, up);
+  EXPECT_GT(towards_down.face.state[kRx], plain.face.state[kRx] + 4.0f);
+  EXPECT_LT(towards_up.face.state[kRx], plain.face.state[kRx] - 4.0f);
+  // The rest of the start follows the points: a pitched start still lies on them.
+  EXPECT_LT(towards_down.rms_px, 4.0f * plain.rms_px + 1.0f);
+  LandmarkSequenceFitOptions bad;
+  bad.pitch_center_deg = 120.0f;
+  EXPECT_THROW(bad.Check(), std::invalid_argument);
+}
+
 TEST(LandmarkSequenceFit, FramesWithoutLandmarksAreLeftOutAndBadInputRefused) {
   const KnownFace face(6);
   auto points = face.landmarks(0.0f, 1);

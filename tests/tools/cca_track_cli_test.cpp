@@ -91,7 +91,8 @@ TEST_F(CcaTrackCli, AMissingModelIsReported) {
 }
 
 TEST_F(CcaTrackCli, UsageErrorsAreOneLine) {
-  for (const std::string args : {"", "--variant 4 a.mp4 --init i.json --out o.csv", "--frames abc"}) {
+  for (const std::string args : {"", "--variant 4 a.mp4 --init i.json --out o.csv", "--frames abc",
+                                 "a.mp4 --init auto --out o.csv --init-pitch 100"}) {
     const ToolRun r = run(CCA_TRACK_EXE, args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;

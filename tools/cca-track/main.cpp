@@ -205,7 +205,12 @@ int main(int argc, char** argv) {
                  "--init-shape-sigma's")
       ->capture_default_str();
   app.add_option("--init-pitch-sigma", args.init_fit.pitch_sigma_deg,
-                 "--init auto: a prior on the start's pitch around level, in degrees (0: none)")
+                 "--init auto: a prior on the start's pitch around --init-pitch, in degrees (0: none)")
+      ->capture_default_str();
+  app.add_option("--init-pitch", args.init_fit.pitch_center_deg,
+                 "--init auto: the centre of --init-pitch-sigma's prior, in degrees (0: level; + the face turned "
+                 "down); e.g. scripts/pitch_by_appearance.py's answer")
+      ->check(CLI::Range(-90.0f, 90.0f))
       ->capture_default_str();
   app.add_option("--init-robust-rounds", args.init_fit.robust_rounds,
                  "--init auto: refits that weigh down landmarks off their vertex in every frame (0: none)")
