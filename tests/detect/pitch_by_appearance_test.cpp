@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <fstream>
 
 namespace face {
@@ -21,8 +20,8 @@ using testing::ToolRun;
 class PitchByAppearance : public testing::ToolTest {
  protected:
   ToolRun search(const std::string& arguments) const {
-    return run(CCA_PYTHON, "'" CCA_SCRIPT "' --cca-track '" CCA_TRACK_EXE "' --track-flags '--model " +
-                               testing::model_path() + " --backend cpu' " + arguments);
+    return run(CCA_PYTHON, "'" CCA_SCRIPT "' --cca-track '" CCA_TRACK_EXE "' --track-flags '--model \"" +
+                               testing::model_path() + "\" --backend cpu' " + arguments);
   }
 };
 
