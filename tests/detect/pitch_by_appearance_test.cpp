@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 
 namespace face {
@@ -27,18 +28,20 @@ class PitchByAppearance : public testing::ToolTest {
 
 TEST_F(PitchByAppearance, FindsTheRenderedPitchFromASearchCentredElsewhere) {
   if (!dlib_built_in()) GTEST_SKIP() << "the landmark fit needs dlib";
-  make_sequence(CCA_SYNTH_EXE, testing::model_path(), 300,
-                "--seed 3 --max-yaw 35 --width 640 --height 480 --face-px 160");
+  make_sequence(CCA_SYNTH_EXE, testing::model_path(), 300, "--seed 3 --max-yaw 35");
   const ToolRun r = search("'" + path("seq/video.mp4") + "' --around 4 --span 8 --step 4 --json '" +
                            path("pitch.json") + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in(path("pitch.json"));
   const nlohmann::json figures = nlohmann::json::parse(in);
   const double truth = read_track_csv(path("seq/truth.csv")).at(0).state[kRx];
-  // Measured: -0.3° (the candidate at 0° best, 0.868 against 0.814 and 0.791
-  // at ±4°); plain --init auto reads -1.0°.
+  // Measured: -0.2° (the candidate at 0° best, 0.859 against 0.809 and 0.797
+  // at ±4°), where plain --init auto reads -4.5°.
   EXPECT_FALSE(figures.at("at_edge").get<bool>()) << r.out;
-  EXPECT_NEAR(figures.at("pitch_deg").get<double>(), truth, 1.5) << r.out;
+  const double found = figures.at("pitch_deg").get<double>();
+  EXPECT_NEAR(found, truth, 1.5) << r.out;
+  EXPECT_LT(std::abs(found - truth), std::abs(figures.at("plain").at("start_pitch_deg").get<double>() - truth))
+      << "the search does better than the landmarks alone\n" << r.out;
   EXPECT_EQ(figures.at("candidates").size(), 5u);
   EXPECT_NE(r.out.find("pitch by appearance: "), std::string::npos) << r.out;
 }
