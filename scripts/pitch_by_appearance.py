@@ -10,16 +10,20 @@ from starts fitted with the pitch held at each candidate (cca-track --init
 auto --init-pitch C --init-pitch-sigma HOLD, the rest of the start fitted to
 the landmarks as usual), averages the confidence over the frames, and reports
 the candidate with the highest, refined by a parabola through it and its
-neighbours.
+neighbours. When the best candidate lies at an end of the grid, the peak is
+beyond it, and the search goes on outward a step at a time (up to --extend
+steps) until a candidate scores lower.
 
 It needs head motion: on 12 synthetic sequences with ±35° of yaw it found
 the true pitch within 1.4°; with small motion (yaw within ±10°) it was off by
-up to 6° (docs/TRACKING.md, "The pitch by appearance"). It needs the whole
-video first, so it serves files, not live sources.
+up to 6° (docs/TRACKING.md, "The pitch by appearance"). On faces of their own
+shape, where plain --init auto started up to 12° off, it was within 7° on
+all 12 and within 2.7° on 10 ("Faces of their own shape"). It needs the
+whole video first, so it serves files, not live sources.
 
 Usage: scripts/pitch_by_appearance.py VIDEO [--build build | --cca-track EXE]
-       [--around DEG] [--span 12] [--step 3] [--hold 0.2] [--json OUT.json]
-       [--track-flags "..."]
+       [--around DEG] [--span 12] [--step 3] [--extend 8] [--hold 0.2]
+       [--json OUT.json] [--track-flags "..."]
 """
 
 import argparse
@@ -90,13 +94,16 @@ def main():
                         "plain --init auto)")
     parser.add_argument("--span", type=float, default=12.0, help="candidates from --around - SPAN to + SPAN")
     parser.add_argument("--step", type=float, default=3.0, help="degrees between candidates")
+    parser.add_argument("--extend", type=int, default=8,
+                        help="steps the search may go on beyond the grid's end while the best candidate is there "
+                        "(0: none)")
     parser.add_argument("--hold", type=float, default=0.2,
                         help="--init-pitch-sigma while a candidate is tried, in degrees")
     parser.add_argument("--json", help="also write the figures to this JSON file")
     parser.add_argument("--track-flags", default="", help="more cca-track options for every run (one string)")
     args = parser.parse_args()
-    if not (args.step > 0 and args.span >= args.step and args.hold > 0):
-        parser.error("--step and --hold must be positive and --span at least --step")
+    if not (args.step > 0 and args.span >= args.step and args.hold > 0 and args.extend >= 0):
+        parser.error("--step and --hold must be positive, --span at least --step and --extend not negative")
     if "%" not in args.video and not os.path.exists(args.video):
         fail(f"no such video: {args.video}")
     cca_track = args.cca_track or os.path.join(args.build, "tools", "cca-track", "cca-track")
@@ -112,14 +119,29 @@ def main():
         free = summary(free_rows)
         around = free["start_pitch_deg"] if args.around is None else args.around
         count = int(math.floor(args.span / args.step + 1e-9))
-        centres = [around + args.step * k for k in range(-count, count + 1)]
-        candidates = []
-        for i, centre in enumerate(centres):
-            print(f"pitch_by_appearance: {i + 1}/{len(centres)}: pitch {centre:+.1f} deg", file=sys.stderr)
-            held = flags + ["--init-pitch", f"{centre:.4f}", "--init-pitch-sigma", f"{args.hold}"]
-            candidates.append({"centre_deg": centre, **summary(track(cca_track, args.video,
-                                                                      os.path.join(scratch, f"c{i}.csv"), held))})
+        grid = [around + args.step * k for k in range(-count, count + 1)]
+        tried = 0
 
+        def candidate(centre, progress):
+            nonlocal tried
+            print(f"pitch_by_appearance: {progress}: pitch {centre:+.1f} deg", file=sys.stderr)
+            held = flags + ["--init-pitch", f"{centre:.4f}", "--init-pitch-sigma", f"{args.hold}"]
+            tried += 1
+            return {"centre_deg": centre, **summary(track(cca_track, args.video,
+                                                          os.path.join(scratch, f"c{tried}.csv"), held))}
+
+        candidates = [candidate(centre, f"{i + 1}/{len(grid)}") for i, centre in enumerate(grid)]
+        for extension in range(args.extend):
+            best = max(range(len(candidates)), key=lambda i: candidates[i]["mean_confidence"])
+            if 0 < best < len(candidates) - 1:
+                break
+            outward = candidates[best]["centre_deg"] + (args.step if best else -args.step)
+            if abs(outward) > 90.0:  # cca-track's --init-pitch range
+                break
+            found = candidate(outward, f"beyond the grid, {extension + 1} of at most {args.extend}")
+            candidates = candidates + [found] if best else [found] + candidates
+
+    centres = [c["centre_deg"] for c in candidates]
     scores = [c["mean_confidence"] for c in candidates]
     best = max(range(len(scores)), key=scores.__getitem__)
     refined = refine(centres, scores, best)
@@ -131,7 +153,8 @@ def main():
         print(f"{c['centre_deg']:+11.1f}  {c['start_pitch_deg']:+11.2f}  {c['mean_confidence']:15.4f}  "
               f"{c['frames_lost']:11d}{mark}")
     if refined is None:
-        print(f"best at the edge of the search ({centres[best]:+.1f} deg): widen --span or move --around")
+        print(f"best at the edge of the search ({centres[best]:+.1f} deg): widen --span, move --around or "
+              "raise --extend")
         answer = centres[best]
     else:
         answer = refined
