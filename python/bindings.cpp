@@ -264,7 +264,7 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
                                float first_step, float step, float eyes_step, float refine_scale, int refine_from,
                                float refine_animation_scale, float motion_prediction, bool train_invariance,
                                int brightness_rows, int max_faces, int detect_every, int forget_after,
-                               int init_frames) {
+                               int init_frames, float init_pitch, float init_pitch_sigma) {
   VideoArguments a{backend,      device,     detector,    relocate,
                    variant,      iterations, alpha,       first_step,
                    step,         eyes_step,  refine_scale, refine_from,
@@ -274,6 +274,8 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
   a.video.detect_every = detect_every;
   a.video.forget_after = forget_after;
   a.video.init_frames = init_frames;
+  a.video.init_pitch_deg = init_pitch;
+  a.video.init_pitch_sigma_deg = init_pitch_sigma;
   return a;
 }
 
@@ -282,11 +284,13 @@ VideoArguments video_arguments(const std::string& backend, const std::string& de
   const std::string &device, const std::string &detector, bool relocate, int max_frames, int variant,              \
       int iterations, float alpha, float first_step, float step, float eyes_step, float refine_scale,              \
       int refine_from, float refine_animation_scale, float motion_prediction, bool train_invariance,               \
-      int brightness_rows, int max_faces, int detect_every, int forget_after, int init_frames, const py::object &log
+      int brightness_rows, int max_faces, int detect_every, int forget_after, int init_frames, float init_pitch,   \
+      float init_pitch_sigma, const py::object &log
 #define CCA_VIDEO_ARGUMENTS                                                                                        \
-  video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,  \
+  video_arguments(backend, device, detector, relocate, max_frames, variant, iterations, alpha, first_step, step,   \
                   eyes_step, refine_scale, refine_from, refine_animation_scale, motion_prediction,                 \
-                  train_invariance, brightness_rows, max_faces, detect_every, forget_after, init_frames)
+                  train_invariance, brightness_rows, max_faces, detect_every, forget_after, init_frames,           \
+                  init_pitch, init_pitch_sigma)
 
 Track track_video(const py::object& path, const py::object& init, const std::string& backend, const py::object& model,
                   CCA_VIDEO_PARAMETERS) {
@@ -453,18 +457,20 @@ PYBIND11_MODULE(_core, m) {
   const cca_tracker::VideoOptions video;
 #define CCA_VIDEO_KEYWORDS                                                                                          \
   py::kw_only(), "device"_a = "", "detector"_a = "auto", "relocate"_a = true, "max_frames"_a = 0, "variant"_a = 3,  \
-      "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                  \
-      "step"_a = cca_tracker::Options{}.step, "eyes_step"_a = cca_tracker::Options{}.eyes_step,                    \
+      "iterations"_a = 5, "alpha"_a = 0.99f, "first_step"_a = cca_tracker::Options{}.first_step,                    \
+      "step"_a = cca_tracker::Options{}.step, "eyes_step"_a = cca_tracker::Options{}.eyes_step,                     \
       "refine_scale"_a = cca_tracker::Options{}.refine_scale, "refine_from"_a = cca_tracker::Options{}.refine_from, \
-      "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,                                  \
-      "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,              \
+      "refine_animation_scale"_a = cca_tracker::Options{}.refine_animation_scale,                                   \
+      "motion_prediction"_a = cca_tracker::Options{}.motion_prediction, "train_invariance"_a = true,                \
       "brightness_rows"_a = cca_tracker::Options{}.brightness_rows, "max_faces"_a = video.max_faces,                \
       "detect_every"_a = video.detect_every, "forget_after"_a = video.forget_after,                                 \
-      "init_frames"_a = video.init_frames, "log"_a = py::none()
+      "init_frames"_a = video.init_frames, "init_pitch"_a = video.init_pitch_deg,                                   \
+      "init_pitch_sigma"_a = video.init_pitch_sigma_deg, "log"_a = py::none()
   m.def("track_video", &track_video, "path"_a, "init"_a = "auto", "backend"_a = "auto", "model"_a = py::none(),
         CCA_VIDEO_KEYWORDS,
         "Tracks a video file as cca-track does: init is 'auto' (detect the faces in frame 0, each shape fitted over "
-        "the first init_frames frames; with none there, every detect_every frames until one is found), an INIT.json "
+        "the first init_frames frames, with a prior of init_pitch_sigma degrees on the pitch around init_pitch when "
+        "it is above 0; with none there, every detect_every frames until one is found), an INIT.json "
         "path, or its content as a dict; backend cpu, vulkan or auto; "
         "model a path, a Model, or None (the locator); max_faces, detect_every, forget_after as cca-track's options. "
         "Returns a Track with one row per face and frame (face_id says which).");

@@ -32,6 +32,14 @@ struct CCA_TRACKER_API VideoOptions {
   // Start::automatic(): one shape per face fitted to the landmarks of this
   // many first frames (1: frame 0 alone, as Tracker::add_stream does).
   int init_frames = 25;
+  // Start::automatic(): a prior on the start's pitch, init_pitch_sigma_deg
+  // degrees around init_pitch_deg (+: the face turned down), as cca-track's
+  // --init-pitch-sigma and --init-pitch. 0: none, the pitch the landmarks
+  // give. Landmarks hold pitch weakly; scripts/pitch_by_appearance.py finds
+  // a video's from its frames (docs/TRACKING.md, "The pitch by appearance"),
+  // held with a sigma of 0.2.
+  float init_pitch_deg = 0;
+  float init_pitch_sigma_deg = 0;
 
   // Throws Error naming the first field that makes no sense.
   void check() const;

@@ -18,7 +18,7 @@ import cca_tracker
 TRACK_OPTIONS = ("backend", "device", "detector", "relocate", "max_frames", "variant", "iterations", "alpha",
                  "first_step", "step", "eyes_step", "refine_scale", "refine_from", "refine_animation_scale",
                  "motion_prediction", "train_invariance", "brightness_rows", "max_faces", "detect_every",
-                 "forget_after", "init_frames")
+                 "forget_after", "init_frames", "init_pitch", "init_pitch_sigma")
 
 _models = {}  # model path ("" for the locator) -> Model, loaded once per worker process
 _models_lock = threading.Lock()

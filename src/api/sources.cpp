@@ -54,12 +54,17 @@ struct SourceTracker::Impl {
   }
 
   // The faces of frame 0, before the tracker has any stream of them: as cca-track's --init finds them.
-  void find_start(face::SourceFaces& faces, const Start& start, std::span<const cv::Mat> first) {
-    if (start.kind() == Start::Kind::kAuto)
-      faces.find_start(first);
-    else
+  void find_start(face::SourceFaces& faces, const Start& start, std::span<const cv::Mat> first,
+                  const VideoOptions& video) {
+    if (start.kind() == Start::Kind::kAuto) {
+      face::LandmarkSequenceFitOptions fit = initial.auto_fit();  // with this source's pitch prior
+      fit.pitch_center_deg = video.init_pitch_deg;
+      fit.pitch_sigma_deg = video.init_pitch_sigma_deg;
+      faces.find_start(first, fit);
+    } else {
       faces.set_start(starts.resolve_faces(start, first.front()),
                       start.kind() == Start::Kind::kInitFile ? start.text() : "the start");
+    }
   }
 
   SourceRows add(const Start& start, std::span<const cv::Mat> greys, const VideoOptions& video) {
@@ -73,7 +78,7 @@ struct SourceTracker::Impl {
     const std::string name = "source " + std::to_string(index);
     Source source{std::make_unique<face::SourceFaces>(initial, roster_of(video), name), greys.front().size(), 1};
     const auto fitted = start.kind() == Start::Kind::kAuto ? std::min<std::size_t>(greys.size(), video.init_frames) : 1;
-    find_start(*source.faces, start, greys.first(fitted));
+    find_start(*source.faces, start, greys.first(fitted), video);
     const std::vector<face::FaceRow> rows = source.faces->start(*core.tracker, face::TimedFrame{0, 0.0, greys.front()});
     sources.push_back(std::move(source));
     return rows_of(index, 0, rows);

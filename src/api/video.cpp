@@ -8,6 +8,7 @@
 #include "io/decode_ahead.h"
 #include "io/frame_source.h"
 
+#include <cmath>
 #include <deque>
 #include <string>
 
@@ -32,6 +33,10 @@ void VideoOptions::check() const {
   check_at_least(init_frames, 1, "init_frames");
   if (max_faces > 64) throw Error("VideoOptions::max_faces must be 64 or fewer, not " + std::to_string(max_faces));
   if (init_frames > 1000) throw Error("VideoOptions::init_frames must be 1000 or fewer, not " + std::to_string(init_frames));
+  if (!(std::abs(init_pitch_deg) <= 90.0f))
+    throw Error("VideoOptions::init_pitch_deg must be in [-90, 90], not " + std::to_string(init_pitch_deg));
+  if (!(init_pitch_sigma_deg >= 0.0f) || !std::isfinite(init_pitch_sigma_deg))
+    throw Error("VideoOptions::init_pitch_sigma_deg must be 0 or more, not " + std::to_string(init_pitch_sigma_deg));
 }
 
 VideoTrack track_video(const std::string& path, const Start& start, const Model& model, const Options& options,

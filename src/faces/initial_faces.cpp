@@ -31,9 +31,15 @@ const std::string& InitialFaces::why_not() const {
 }
 
 std::optional<InitialFace> InitialFaces::find_auto(std::span<const cv::Mat> first_frames, const std::string& video_name) {
+  return find_auto(first_frames, video_name, auto_fit_);
+}
+
+std::optional<InitialFace> InitialFaces::find_auto(std::span<const cv::Mat> first_frames, const std::string& video_name,
+                                                   const LandmarkSequenceFitOptions& fit) {
   if (first_frames.empty()) throw std::invalid_argument("InitialFaces::find_auto needs frame 0");
+  fit.Check();
   const auto frames = first_frames.first(std::min<std::size_t>(first_frames.size(), static_cast<std::size_t>(auto_frames_)));
-  const auto found = detector().initialize_sequence(frames, auto_fit_);
+  const auto found = detector().initialize_sequence(frames, fit);
   if (!found) return std::nullopt;
   std::ostringstream line;
   line << "face found in frame 0 of " << video_name << " by " << found->detector << " in "

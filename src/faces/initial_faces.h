@@ -35,8 +35,11 @@ class InitialFaces {
   // one line when there is no face in frame 0.
   InitialFace resolve(const std::string& init, std::span<const cv::Mat> first_frames, const std::string& video_name);
   // resolve("auto", ...), or nothing when the detector finds no face in
-  // first_frames[0] (then why_not() says what it found).
+  // first_frames[0] (then why_not() says what it found); with `fit`, those
+  // priors (checked) instead of auto_fit()'s, e.g. one source's own pitch.
   std::optional<InitialFace> find_auto(std::span<const cv::Mat> first_frames, const std::string& video_name);
+  std::optional<InitialFace> find_auto(std::span<const cv::Mat> first_frames, const std::string& video_name,
+                                       const LandmarkSequenceFitOptions& fit);
   const std::string& why_not() const;
   // The same for an INIT.json of several faces ({"faces": [...]}; a plain
   // one is one face); auto gives resolve()'s one face.

@@ -44,12 +44,14 @@ cv::Rect2f image_box(const TrackRow& row) {
 SourceFaces::SourceFaces(InitialFaces& initial, const RosterOptions& roster, std::string name)
     : initial_(initial), roster_options_(roster), name_(std::move(name)), roster_(one_face_never_ends(roster)) {}
 
-void SourceFaces::find_start(std::span<const cv::Mat> first) {
+void SourceFaces::find_start(std::span<const cv::Mat> first) { find_start(first, initial_.auto_fit()); }
+
+void SourceFaces::find_start(std::span<const cv::Mat> first, const LandmarkSequenceFitOptions& fit) {
   if (first.empty()) throw std::invalid_argument("SourceFaces::find_start needs frame 0");
   if (!several()) {
     // A face that is not there yet (a title, a fade-in, a camera started
     // before its user sat down) is looked for every detect_every frames.
-    std::optional<InitialFace> found = initial_.find_auto(first, name_);
+    std::optional<InitialFace> found = initial_.find_auto(first, name_, fit);
     start_faces_.clear();
     if (found) {
       start_faces_.push_back(std::move(*found));
@@ -61,7 +63,8 @@ void SourceFaces::find_start(std::span<const cv::Mat> first) {
     return;
   }
   AutoInitializer& detector = initial_.detector();
-  std::vector<AutoInit> found = detector.initialize_sequence_all(first, initial_.auto_fit());
+  fit.Check();
+  std::vector<AutoInit> found = detector.initialize_sequence_all(first, fit);
   const auto room = static_cast<std::size_t>(roster_options_.max_faces);
   if (found.size() > room) {  // the largest, still left to right
     std::stable_sort(found.begin(), found.end(),

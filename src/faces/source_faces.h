@@ -55,8 +55,11 @@ class SourceFaces {
   // InitialFaces::auto_frames()). With no face in first[0] the source starts
   // with none and looks for faces every roster.detect_every frames (with
   // max_faces 1 until it has found one); a face found later has its
-  // shape fitted on that frame alone.
+  // shape fitted on that frame alone. With `fit`, the start's landmark fit
+  // takes those priors (checked) instead of `initial`'s: e.g. a pitch found
+  // for this source alone.
   void find_start(std::span<const cv::Mat> first);
+  void find_start(std::span<const cv::Mat> first, const LandmarkSequenceFitOptions& fit);
   // Or faces given (`from`: an INIT.json, resolved on frame 0); throws when
   // they are more than max_faces.
   void set_start(std::vector<InitialFace> faces, const std::string& from);

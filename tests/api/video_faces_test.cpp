@@ -107,6 +107,16 @@ TEST_F(VideoFaces, AutoStartFitsTheFirstFramesAsCcaTrackDoes) {
   const std::string frame0_expected = cca_track(video, "--init auto --init-frames 1", "auto1");
   EXPECT_EQ(ct::track_csv(ct::track_video(video, ct::Start::automatic(), model(), cpu(), frame0)), frame0_expected);
   EXPECT_NE(frame0_expected, expected);
+  // A pitch held by a prior (cca-track --init-pitch 8 --init-pitch-sigma 0.2,
+  // e.g. scripts/pitch_by_appearance.py's answer): the same bytes, and the
+  // start at that pitch, away from where the landmarks put it.
+  ct::VideoOptions held;
+  held.init_pitch_deg = 8;
+  held.init_pitch_sigma_deg = 0.2f;
+  const ct::VideoTrack held_track = ct::track_video(video, ct::Start::automatic(), model(), cpu(), held);
+  EXPECT_EQ(ct::track_csv(held_track), cca_track(video, "--init auto --init-pitch 8 --init-pitch-sigma 0.2", "pitch"));
+  EXPECT_NEAR(held_track.frames.at(0).pose[0], 8.0f, 0.5f);
+  EXPECT_GT(std::abs(track.frames.at(0).pose[0] - 8.0f), 3.0f) << "the plain start is elsewhere";
 }
 
 // One face that comes into view after frame 0: looked for every detect_every
@@ -210,6 +220,22 @@ TEST_F(VideoFaces, BadVideoOptionsNameTheField) {
   } catch (const ct::Error& e) {
     EXPECT_NE(std::string(e.what()).find("max_faces"), std::string::npos) << e.what();
   }
+  const auto error_of = [](const ct::VideoOptions& o) {
+    try {
+      o.check();
+    } catch (const ct::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("taken");
+  };
+  ct::VideoOptions pitch;
+  pitch.init_pitch_deg = 95;
+  EXPECT_NE(error_of(pitch).find("VideoOptions::init_pitch_deg must be in [-90, 90]"), std::string::npos)
+      << error_of(pitch);
+  pitch = {};
+  pitch.init_pitch_sigma_deg = -1;
+  EXPECT_NE(error_of(pitch).find("VideoOptions::init_pitch_sigma_deg must be 0 or more"), std::string::npos)
+      << error_of(pitch);
 }
 
 }  // namespace

@@ -162,6 +162,11 @@ def test_track_video_csv_is_cca_tracks_file_with_auto_and_two_faces(seq, two_fac
     expected = cca_track_csv(seq / "video.mp4", tmp_path / "auto.csv", "--init", "auto")
     got = cca_tracker.track_video_csv(seq / "video.mp4", init="auto", backend="cpu")
     assert got.text == expected and got.frames == FRAMES and got.rows == FRAMES and got.faces == 1
+    # The start's pitch held by a prior, as cca-track's --init-pitch and --init-pitch-sigma.
+    held = cca_track_csv(seq / "video.mp4", tmp_path / "pitch.csv", "--init", "auto", "--init-pitch", "8",
+                         "--init-pitch-sigma", "0.2")
+    got = cca_tracker.track_video_csv(seq / "video.mp4", init="auto", backend="cpu", init_pitch=8, init_pitch_sigma=0.2)
+    assert got.text == held != expected
 
     expected = cca_track_csv(two_faces / "video.mp4", tmp_path / "two.csv", "--init", "auto", "--max-faces", "2",
                              "--detect-every", "5", "--frames", "40")
