@@ -37,7 +37,8 @@ struct CCA_TRACKER_API VideoOptions {
   // --init-pitch-sigma and --init-pitch. 0: none, the pitch the landmarks
   // give. Landmarks hold pitch weakly; scripts/pitch_by_appearance.py finds
   // a video's from its frames (docs/TRACKING.md, "The pitch by appearance"),
-  // held with a sigma of 0.2.
+  // held with a sigma of 0.2. Part of the several-frame fit: with
+  // init_frames 1 (frame 0 alone) it is not used, as in cca-track.
   float init_pitch_deg = 0;
   float init_pitch_sigma_deg = 0;
 

@@ -2,6 +2,7 @@
 // cv::Mat, raw buffers with a stride, several streams, INIT.json as a file, as
 // text, as vertices) gives the same numbers, and every misuse a clear Error.
 #include "cca_tracker/cca_tracker.h"
+#include "error_of.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -11,13 +12,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
 #include <unistd.h>
 
 namespace {
 
 namespace ct = cca_tracker;
+using cca_tracker::testing::error_of;
 
 constexpr int kFrames = 6;
 
@@ -58,14 +59,6 @@ class Api : public ::testing::Test {
       EXPECT_EQ(a.vertices[v].x, b.vertices[v].x) << "frame " << a.frame << " vertex " << v;
       EXPECT_EQ(a.vertices[v].y, b.vertices[v].y) << "frame " << a.frame << " vertex " << v;
     }
-  }
-  static std::string error_of(const std::function<void()>& body) {
-    try {
-      body();
-    } catch (const ct::Error& e) {
-      return e.what();
-    }
-    return "(no cca_tracker::Error)";
   }
 
   static inline std::filesystem::path dir_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "error_of.h"
 #include "tool_runner.h"
 
 #include <filesystem>
@@ -220,22 +221,14 @@ TEST_F(VideoFaces, BadVideoOptionsNameTheField) {
   } catch (const ct::Error& e) {
     EXPECT_NE(std::string(e.what()).find("max_faces"), std::string::npos) << e.what();
   }
-  const auto error_of = [](const ct::VideoOptions& o) {
-    try {
-      o.check();
-    } catch (const ct::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("taken");
-  };
   ct::VideoOptions pitch;
   pitch.init_pitch_deg = 95;
-  EXPECT_NE(error_of(pitch).find("VideoOptions::init_pitch_deg must be in [-90, 90]"), std::string::npos)
-      << error_of(pitch);
+  std::string said = ct::testing::error_of([&] { pitch.check(); });
+  EXPECT_NE(said.find("VideoOptions::init_pitch_deg must be in [-90, 90]"), std::string::npos) << said;
   pitch = {};
   pitch.init_pitch_sigma_deg = -1;
-  EXPECT_NE(error_of(pitch).find("VideoOptions::init_pitch_sigma_deg must be 0 or more"), std::string::npos)
-      << error_of(pitch);
+  said = ct::testing::error_of([&] { pitch.check(); });
+  EXPECT_NE(said.find("VideoOptions::init_pitch_sigma_deg must be 0 or more"), std::string::npos) << said;
 }
 
 }  // namespace
